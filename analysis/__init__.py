@@ -1,0 +1,1 @@
+"""Analysis of stored results: never imports YADE."""

@@ -1,0 +1,72 @@
+"""The results format, shared by the scripts that write it and the analysis that reads it.
+
+A run folder holds ``meta.json`` (how it was made, and ``status``), ``timeseries.csv`` and
+``profiles.csv`` (CSV with a header of column names; units in docs/results.md). Every
+file is written atomically: to a temporary file in the same folder, then renamed.
+"""
+import csv
+import io
+import json
+import os
+import subprocess
+import tempfile
+
+import numpy as np
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def atomic_write(path, text):
+    """Write ``text`` to ``path`` so that readers see the old file or the new, never half."""
+    folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=os.path.basename(path))
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def write_json(path, data):
+    atomic_write(path, json.dumps(data, indent=2, sort_keys=True, default=float) + "\n")
+
+
+def read_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def write_csv(path, columns, rows):
+    """Rows of numbers under a header of column names, full double precision."""
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow(columns)
+    w.writerows([[repr(float(v)) for v in row] for row in rows])
+    atomic_write(path, out.getvalue())
+
+
+def read_csv(path):
+    """A dict of column name -> float array."""
+    with open(path) as f:
+        r = csv.reader(f)
+        header = next(r)
+        data = np.array([[float(v) for v in row] for row in r], dtype=float).reshape(-1, len(header))
+    return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def git_commit():
+    """The package's git commit, with '+dirty' when the tree has uncommitted changes."""
+    try:
+        rev = subprocess.run(["git", "-C", REPO, "rev-parse", "HEAD"], capture_output=True,
+                             text=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", REPO, "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True).stdout.strip()
+        return rev + ("+dirty" if dirty else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"

@@ -1,0 +1,162 @@
+"""The PyRunner that applies engines.forces to every free sphere of a YADE scene.
+
+Usage (in a scene script)::
+
+    from engines import coupling
+    O.engines = [..., coupling.runner(params, iter_period=50), NewtonIntegrator(...)]
+
+Every ``iter_period`` steps the runner reads the states of the free spheres, computes the
+slice concentration, samples the prescribed profile and sets permanent forces and torques
+(``O.forces.setPermF/setPermT``), which act until the next refresh. The parameters live in
+``O.tags['hydro']`` (JSON), so a scene saved with ``O.save`` and loaded in a fresh process
+rebuilds its coupling on the first call; permanent forces are not saved by YADE, so a
+loaded scene gets them back at that call. Fixed spheres (floor, fixed bottom row, lid) get
+no fluid force; lid spheres are moved with the fluid velocity at their height.
+
+This is the only module of ``engines`` that imports YADE.
+"""
+import json
+from dataclasses import dataclass, asdict, field
+
+import numpy as np
+from yade import O, PyRunner, Vector3
+
+from . import concentration, forces, profile
+
+TAG = "hydro"
+COMMAND = "import engines.coupling as _hc; _hc.refresh()"
+MASK_BED, MASK_FLOOR, MASK_LID = 1, 1 | 2, 1 | 4   # Body.mask bits; all collide (bit 1)
+
+
+@dataclass
+class HydroParams:
+    """Everything the coupling needs; SI units. ``shear_rate = 0`` is quiescent fluid."""
+    surface: float                 # bed surface height z_s, m
+    shear_rate: float              # S, 1/s
+    penetration: float             # P, m
+    slice_z0: float                # bottom of the concentration slices, m
+    slice_dz: float                # slice thickness, m
+    n_slices: int
+    time_unit: float = 1.0         # nu/u*^2, s: t+ = (O.time - flow_start) / time_unit
+    flow_start: float = 0.0        # O.time at which the ramp starts, s
+    ramp_t_plus: float = 20.0      # ramp duration in t+ (paper: 0 < t+ < 20)
+    ramp_shape: str = "cosine"
+    rho_fluid: float = 1000.0
+    mu: float = 1.0e-3
+    gravity: list = field(default_factory=lambda: [0.0, 0.0, -9.81])
+    drag_law: str = "difelice"
+    expo_rz: float = forces.EXPO_RZ
+    lift: bool = True
+    sampling: str = "point"        # see engines.concentration.sample
+
+    def validate(self):
+        if self.drag_law not in forces.DRAG_LAWS:
+            raise ValueError(f"drag_law: {self.drag_law!r} not allowed (allowed: {', '.join(forces.DRAG_LAWS)})")
+        if self.sampling not in concentration.SAMPLING:
+            raise ValueError(f"sampling: {self.sampling!r} not allowed (allowed: {', '.join(concentration.SAMPLING)})")
+        if self.ramp_shape not in profile.RAMP_SHAPES:
+            raise ValueError(f"ramp_shape: {self.ramp_shape!r} not allowed (allowed: {', '.join(profile.RAMP_SHAPES)})")
+        if not self.penetration > 0:
+            raise ValueError(f"penetration: {self.penetration!r} must be > 0")
+        return self
+
+
+class Coupling:
+    """The coupling of one loaded scene: cached body lists, refreshed in place."""
+
+    def __init__(self, params):
+        self.params = params.validate()
+        self.fluid = forces.Fluid(params.rho_fluid, params.mu)
+        self.tag = O.tags[TAG]
+        self.n_bodies = len(O.bodies)
+        spheres = [b for b in O.bodies if b.shape.__class__.__name__ == "Sphere"]
+        free = [b for b in spheres if b.dynamic and not b.mask & 4]
+        fixed = [b for b in spheres if not (b.dynamic and not b.mask & 4)]
+        self.ids = [b.id for b in free]
+        self.states = [b.state for b in free]
+        self.diameter = np.array([2.0 * b.shape.radius for b in free])
+        self.lid = [b.state for b in spheres if b.mask & 4]
+        self.lid_z = np.array([s.pos[2] for s in self.lid])
+        self.phi_fixed = self._slices([b.state.pos[2] for b in fixed], [b.shape.radius for b in fixed])
+        self.probe = (self.ids[0], self.states[0]) if self.ids else None
+        self.phi = self.phi_fixed
+
+    def _slices(self, z, radius):
+        p = self.params
+        area = O.cell.hSize[0, 0] * O.cell.hSize[1, 1]
+        return concentration.slice_profile(np.asarray(z), np.asarray(radius), p.slice_z0,
+                                           p.slice_dz, p.n_slices, area)
+
+    def is_current(self):
+        """False once O has been reset or loaded (cached states then belong to another scene)."""
+        if O.tags[TAG] != self.tag or len(O.bodies) != self.n_bodies:
+            return False
+        return self.probe is None or O.bodies[self.probe[0]].state == self.probe[1]
+
+    def read_states(self):
+        """(z, vel, spin) of the free spheres as arrays: (N,), (N, 3), (N, 3)."""
+        rows = []
+        for s in self.states:
+            p, v, w = s.pos, s.vel, s.angVel
+            rows.append((p[2], v[0], v[1], v[2], w[0], w[1], w[2]))
+        a = np.array(rows, dtype=float).reshape(-1, 7)
+        return a[:, 0], a[:, 1:4], a[:, 4:7]
+
+    def fluid_at(self, z):
+        """Ramped fluid velocity (N, 3) and vorticity (N, 3) at heights z."""
+        p = self.params
+        factor = float(profile.ramp((O.time - p.flow_start) / p.time_unit, p.ramp_t_plus, p.ramp_shape))
+        if p.sampling == "slice":
+            z = concentration.centre_of_slice(z, p.slice_z0, p.slice_dz)
+        u = np.zeros((len(z), 3))
+        u[:, 0] = factor * profile.fluid_velocity(z, p.surface, p.shear_rate, p.penetration)
+        return u, factor * profile.vorticity(z, p.surface, p.shear_rate, p.penetration)
+
+    def compute(self):
+        """Fluid force and torque on the free spheres now, without applying them."""
+        p = self.params
+        z, vel, spin = self.read_states()
+        self.phi = self.phi_fixed + self._slices(z, 0.5 * self.diameter)
+        phi_at = concentration.sample(self.phi, z, p.slice_z0, p.slice_dz, p.sampling)
+        u, vort = self.fluid_at(z)
+        return forces.fluid_forces(vel, spin, self.diameter, u, vort, phi_at, self.fluid,
+                                   p.gravity, p.drag_law, p.lift, p.expo_rz)
+
+    def refresh(self):
+        force, torque = self.compute()
+        f = O.forces
+        for i, fv, tv in zip(self.ids, force.tolist(), torque.tolist()):
+            f.setPermF(i, Vector3(fv[0], fv[1], fv[2]))
+            f.setPermT(i, Vector3(tv[0], tv[1], tv[2]))
+        if self.lid:
+            u_lid, _ = self.fluid_at(self.lid_z)
+            for s, u in zip(self.lid, u_lid[:, 0].tolist()):
+                s.vel = Vector3(u, 0.0, 0.0)
+
+
+_current = None
+
+
+def current():
+    """The coupling of the scene now in O, rebuilt from O.tags after a reset or load."""
+    global _current
+    if _current is None or not _current.is_current():
+        _current = Coupling(HydroParams(**json.loads(O.tags[TAG])))
+    return _current
+
+
+def refresh():
+    """The PyRunner's command: recompute and apply the fluid forces."""
+    current().refresh()
+
+
+def runner(params, iter_period=50, label="hydro"):
+    """Store ``params`` in O.tags and return the PyRunner that applies them."""
+    O.tags[TAG] = json.dumps(asdict(params.validate()))
+    return PyRunner(command=COMMAND, iterPeriod=int(iter_period), initRun=True, label=label)
+
+
+def set_params(**changes):
+    """Change coupling parameters of the current scene (e.g. switch the flow on)."""
+    params = dict(json.loads(O.tags[TAG]), **changes)
+    O.tags[TAG] = json.dumps(asdict(HydroParams(**params).validate()))

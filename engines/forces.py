@@ -1,0 +1,120 @@
+"""Fluid force and torque on a sphere (paper Eqs. 10-13, plus buoyancy).
+
+Notation as in the paper: v, Omega are the particle velocity and spin; u, omega the local
+fluid velocity and vorticity; d the diameter; chi m = rho_f pi d^3/6 (density ratio times
+particle mass, so no force here needs the grain density). All arrays are (N, 3) or (N,).
+
+Drag laws, both written as F_d = -3 pi mu d f (v - u) (Eq. 10) with u interstitial:
+- ``difelice``: Di Felice (1994) in the form most CFD-DEM codes use,
+  F = (pi/8) C_D rho_f d^2 eps^(2 - chi_DF) |u - v| (u - v), C_D = (0.63 + 4.8/sqrt(Re))^2,
+  Re = eps |u - v| d / nu (superficial slip), chi_DF = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2/2),
+  i.e. f = (C_D Re/24) eps^(1 - chi_DF). For an isolated sphere (eps = 1) in Stokes flow
+  f -> 4.8^2/24 = 0.96, not the paper's 1: the Dallavalle C_D is 4 % below Stokes there.
+- ``hfe``: YADE's HydroForceEngine, C_D = 0.44 + 24.4/Re with Re = |u - v| d/nu and the
+  Richardson-Zaki factor eps^(-expo_rz): f = (24.4 + 0.44 Re)/24 eps^(-expo_rz).
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+DRAG_LAWS = ("difelice", "hfe")
+SAFFMAN = 2.18          # Eq. 12 coefficient; 2.18 pi sqrt(2)/6 = 1.614, Saffman's 1.615
+EXPO_RZ = 3.1           # HydroForceEngine's default Richardson-Zaki exponent
+
+
+@dataclass(frozen=True)
+class Fluid:
+    rho: float = 1000.0     # kg/m^3
+    mu: float = 1.0e-3      # Pa s
+
+    @property
+    def nu(self):
+        return self.mu / self.rho
+
+
+def _norm(a):
+    return np.sqrt(np.einsum("...i,...i->...", a, a))
+
+
+def displaced_mass(d, fluid):
+    """chi m = rho_f pi d^3 / 6."""
+    return fluid.rho * np.pi * np.asarray(d, dtype=float) ** 3 / 6.0
+
+
+def di_felice_factor(eps, re):
+    """f of Eq. 10 with the Di Felice (1994) crowding correction; ``re`` = eps |u-v| d/nu."""
+    re = np.asarray(re, dtype=float)
+    with np.errstate(divide="ignore"):
+        log_re = np.log10(re)
+    chi = 3.7 - 0.65 * np.exp(-0.5 * (1.5 - log_re) ** 2)
+    return (0.63 * np.sqrt(re) + 4.8) ** 2 / 24.0 * np.asarray(eps, dtype=float) ** (1.0 - chi)
+
+
+def hfe_factor(eps, re, expo_rz=EXPO_RZ):
+    """f of HydroForceEngine's drag; ``re`` = |u-v| d/nu."""
+    return (24.4 + 0.44 * np.asarray(re, dtype=float)) / 24.0 * np.asarray(eps, dtype=float) ** (-expo_rz)
+
+
+def drag_factor(eps, rel_speed, d, fluid, law="difelice", expo_rz=EXPO_RZ):
+    """The crowding/inertia factor f of Eq. 10 for the named drag law."""
+    re = rel_speed * d / fluid.nu
+    if law == "difelice":
+        return di_felice_factor(eps, eps * re)
+    if law == "hfe":
+        return hfe_factor(eps, re, expo_rz)
+    raise ValueError(f"drag_law: {law!r} not allowed (allowed: {', '.join(DRAG_LAWS)})")
+
+
+def drag(rel_vel, d, eps, fluid, law="difelice", expo_rz=EXPO_RZ):
+    """Eq. 10: F_d = -3 pi d mu (v - u) f; ``rel_vel`` = v - u."""
+    f = drag_factor(eps, _norm(rel_vel), d, fluid, law, expo_rz)
+    return -(3.0 * np.pi * fluid.mu * d * f)[..., None] * rel_vel
+
+
+def saffman_lift(rel_vel, vort, d, fluid):
+    """Eq. 12: F_l = -2.18 chi m (v - u) x omega / (Re_p alpha)^(1/2).
+
+    Re_p alpha = |omega| d^2 / (2 nu) does not depend on |v - u|, so the force is
+    -2.18 chi m sqrt(2 nu/|omega|)/d (v - u) x omega, of magnitude
+    1.614 mu d^2 |v - u| sqrt(|omega|/nu); zero where omega = 0.
+    """
+    w = _norm(vort)
+    with np.errstate(divide="ignore"):
+        scale = np.where(w > 0.0, np.sqrt(2.0 * fluid.nu / np.where(w > 0, w, 1.0)), 0.0)
+    coef = -SAFFMAN * displaced_mass(d, fluid) * scale / d
+    return coef[..., None] * np.cross(rel_vel, vort)
+
+
+def magnus_lift(rel_vel, spin, vort, d, fluid):
+    """Eq. 13: F_m = -(3/4) chi m (omega/2 - Omega) x (v - u)."""
+    coef = -0.75 * displaced_mass(d, fluid)
+    return coef[..., None] * np.cross(0.5 * vort - spin, rel_vel)
+
+
+def viscous_torque(spin, vort, d, fluid):
+    """Eq. 11: M_F = -pi mu d^3 (Omega - omega/2)."""
+    return -(np.pi * fluid.mu * np.asarray(d, dtype=float) ** 3)[..., None] * (spin - 0.5 * vort)
+
+
+def buoyancy(d, fluid, gravity):
+    """-rho_f V g: the fluid's hydrostatic push (not in the paper, implied by its Shields number)."""
+    return -displaced_mass(d, fluid)[..., None] * np.asarray(gravity, dtype=float)
+
+
+def fluid_forces(vel, spin, d, u_fluid, vort, phi, fluid, gravity=(0.0, 0.0, -9.81),
+                 drag_law="difelice", lift=True, expo_rz=EXPO_RZ):
+    """Total fluid force and torque on N spheres.
+
+    vel, spin: particle velocity (m/s) and angular velocity (rad/s), (N, 3).
+    d: diameters (m), (N,). u_fluid, vort: local fluid velocity and vorticity, (N, 3).
+    phi: local particle concentration, (N,). gravity: (3,) m/s^2, for buoyancy.
+    Returns (force, torque), each (N, 3), in N and N m: drag + buoyancy, plus Saffman
+    and Magnus lift when ``lift`` is true; torque is Eq. 11.
+    """
+    d = np.asarray(d, dtype=float)
+    rel = np.asarray(vel, dtype=float) - u_fluid
+    force = drag(rel, d, 1.0 - np.asarray(phi, dtype=float), fluid, drag_law, expo_rz)
+    force += buoyancy(d, fluid, gravity)
+    if lift:
+        force += saffman_lift(rel, vort, d, fluid) + magnus_lift(rel, spin, vort, d, fluid)
+    return force, viscous_torque(spin, vort, d, fluid)

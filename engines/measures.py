@@ -1,0 +1,38 @@
+"""What the paper measures, as pure functions of sphere arrays (heights in m).
+
+Bed surface (the paper gives two definitions, see docs/physics.md):
+- ``max``: the maximum particle height, i.e. the highest sphere top (Problem set-up
+  section: what the paper's computations used; the default);
+- ``mean_top``: the mean, over columns one diameter wide, of the highest sphere top in
+  each column ("the average value of the topmost point on the set of uppermost
+  particles", Theory section).
+"""
+import numpy as np
+
+SURFACE_METHODS = ("max", "mean_top")
+TOP_LAYER_DEPTH = 2.0   # the paper's top layer: centroids within 2 d of the surface
+
+
+def bed_surface(x, y, z, radius, length, width, method="max", column=None):
+    """Height of the bed surface by the named definition."""
+    top = np.asarray(z) + radius
+    if method == "max":
+        return float(top.max())
+    if method != "mean_top":
+        raise ValueError(f"surface: {method!r} not allowed (allowed: {', '.join(SURFACE_METHODS)})")
+    column = column or 2.0 * float(np.max(radius))
+    nx, ny = max(1, int(length // column)), max(1, int(width // column))
+    ix = (np.floor(np.mod(x, length) / length * nx).astype(int)) % nx
+    iy = (np.floor(np.mod(y, width) / width * ny).astype(int)) % ny
+    highest = np.full(nx * ny, -np.inf)
+    np.maximum.at(highest, ix * ny + iy, top)
+    return float(highest[np.isfinite(highest)].mean())
+
+
+def top_layer_mean(z, values, surface, diameter, depth=TOP_LAYER_DEPTH):
+    """Mean of ``values`` over spheres whose centroids lie within ``depth`` d of the surface.
+
+    Spheres above the surface (lifted out of the bed) count too; NaN if there are none.
+    """
+    sel = np.asarray(z) >= surface - depth * diameter
+    return float(np.mean(np.asarray(values)[sel])) if sel.any() else float("nan")

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# The test suite: installs what is missing, then runs every test under /usr/bin/python3
+# (the interpreter Debian's YADE is built for). Extra arguments go to pytest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/install.sh
+exec /usr/bin/python3 -m pytest -p no:cacheprovider -q tests "$@"
