@@ -16,6 +16,7 @@ Every parameter and its unit is listed in the readParamsFromTable call below.
 import os
 import sys
 import time
+import warnings
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))
 from yade_scripts import scene  # noqa: E402  (imports YADE)
@@ -29,6 +30,7 @@ from analysis import results  # noqa: E402
 FIXED_ROW_D = 0.6         # bed spheres with centres this many d above the floor's top are fixed
 SAMPLE_T_PLUS = 0.1       # time-series sampling interval, t+
 PROFILE_SLICE_D = 0.5     # slice thickness of the in-bed profiles, d
+PROFILE_ABOVE_D = 4.0     # profiles reach this many d above the bed surface
 AVERAGE_FRACTION = 0.25   # profiles are also time-averaged over this last fraction of the run
 RUNAWAY_U_STAR = 1.0e3    # a sphere faster than this many u* means the run blew up
 TIMESERIES = ("t_plus", "vt_plus", "vt_plus_layer2", "vz_top_plus", "max_speed_plus",
@@ -93,7 +95,7 @@ class Recorder:
     def __init__(self, case, surface, bed):
         self.case, self.surface, self.d = case, surface, case.d
         self.z0, self.dz = bed["bottom_m"] - case.d, PROFILE_SLICE_D * case.d
-        self.n = int(np.ceil((surface + 2 * case.d - self.z0) / self.dz))
+        self.n = int(np.ceil((surface + PROFILE_ABOVE_D * case.d - self.z0) / self.dz))
         self.area = bed["cell_m"][0] * bed["cell_m"][1]
         self.bed = [b for b in O.bodies if b.mask == coupling.MASK_BED]
         self.rows, self.profiles = [], []
@@ -121,7 +123,8 @@ class Recorder:
         z, r, vx, _, _, _ = self.arrays()
         centres = concentration.slice_centres(self.z0, self.dz, self.n)
         final = concentration.slice_average(z, r, vx, self.z0, self.dz, self.n)
-        with np.errstate(invalid="ignore"):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)     # slices empty at every sample
             mean = np.nanmean(np.array(self.profiles), axis=0) if self.profiles else final
         phi = concentration.slice_profile(z, r, self.z0, self.dz, self.n, self.area)
         u = profile.fluid_velocity(centres, hydro.surface, hydro.shear_rate, hydro.penetration)
@@ -130,11 +133,27 @@ class Recorder:
                 for c, f, m, uu, p in zip(centres, final, mean, u, phi)]
 
 
+def momentum_budget(case, area):
+    """Streamwise fluid force on the free spheres per unit bed area, against tau_w = rho u*^2.
+
+    The paper prescribes the flow; nothing makes the bed's drag balance the flow's shear
+    stress. A ratio far from 1 measures how far the prescribed profile is from momentum
+    balance."""
+    force, _ = coupling.current().compute()
+    per_area = float(force[:, 0].sum()) / area
+    tau_w = case.rho_fluid * case.u_star ** 2
+    return dict(fluid_force_per_area_pa=per_area, tau_w_pa=tau_w, ratio=per_area / tau_w)
+
+
 def main():
     wall = time.time()
     case = units.case(P.case, P.convention)
     pre = preset(P.preset)
     out = os.path.join(P.results_root, P.preset, "runs", description())
+    done = os.path.join(out, "meta.json")
+    if os.path.exists(done) and results.read_json(done).get("status") == "complete":
+        print(f"run {description()}: already complete in {out}; skipped", flush=True)
+        return
     bed = load_bed(case)
     n_fixed = fix_bottom_row(bed, case.d)
     surface = bed["surface_m"][P.surface]
@@ -178,7 +197,8 @@ def main():
     from yade.export import VTKExporter
     VTKExporter(os.path.join(out, "spheres")).exportSpheres(what=dict(vel="b.state.vel"))
     meta.update(status=status, n_spheres=len(recorder.bed), steps=O.iter, wall_time_s=time.time() - wall,
-                final_vt_plus=recorder.rows[-1][1])
+                final_vt_plus=recorder.rows[-1][1], bed_depth_plus=(surface - bed["bottom_m"]) / case.length,
+                momentum_budget=momentum_budget(case, recorder.area))
     results.write_json(os.path.join(out, "meta.json"), meta)
     print(f"run {meta['description']}: {status}; results in {out}", flush=True)
     if status != "complete":

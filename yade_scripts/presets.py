@@ -17,6 +17,7 @@ class Preset:
     depth: float              # target bed depth H
     duration_t_plus: float    # default flow-run length after the ramp starts
     table: str                # yade-batch table in yade_scripts/
+    ramp_t_plus: float = 20.0 # flow start-up ramp (paper: 20); only the smoke test shortens it
     lid_plus: float = 100.0   # paper: domain 100 wall units tall
 
     def metres(self, case):
@@ -29,10 +30,10 @@ class Preset:
 
 
 PRESETS = {p.name: p for p in (
-    Preset("smoke", "d", 5.0, 4.0, 3.0, 1.0, "smoke.table"),
+    Preset("smoke", "d", 5.0, 4.0, 3.0, 1.5, "smoke.table", ramp_t_plus=0.5),
     Preset("quick", "d", 10.0, 6.0, 6.0, 30.0, "quick.table"),
     Preset("study", "d", 12.0, 8.0, 8.0, 60.0, "study.table"),
-    Preset("paper", "wall", 400.0, 100.0, 32.0, 100.0, "study.table"),
+    Preset("paper", "wall", 400.0, 100.0, 32.0, 100.0, "paper.table"),
 )}
 
 

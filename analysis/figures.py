@@ -1,0 +1,121 @@
+"""The paper's Figs. 3-6 from stored runs, one function per figure (Agg backend)."""
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from analysis import fit, profiles, reference, steady  # noqa: E402
+from engines.units import TABLE1  # noqa: E402
+
+MARKERS = {"+": "+", "x": "x", "*": "*", "o": "o", "^": "^", "s": "s"}   # Table 1 symbols
+STYLE = {"font.size": 8, "axes.labelsize": 9, "legend.fontsize": 7, "figure.dpi": 150,
+         "savefig.dpi": 300, "axes.grid": True, "grid.alpha": 0.3, "font.family": "serif"}
+plt.rcParams.update(STYLE)
+
+
+def marker(case):
+    return MARKERS[TABLE1[case].symbol]
+
+
+def steady_of(run):
+    return steady.steady(run.series["t_plus"], run.series["vt_plus"], run.meta["params"]["ramp_t_plus"])
+
+
+def fig3(runs, case=5):
+    """Top-layer velocity against t+ for one case; dashed: falls below its initial value."""
+    fig, ax = plt.subplots(figsize=(4.2, 3.0))
+    for k, run in enumerate(r for r in runs if r.case == case):
+        s = steady_of(run)
+        t, v = run.series["t_plus"], np.abs(run.series["vt_plus"])
+        ax.semilogy(t, np.where(v > 0, v, np.nan), "-" if s.trend == "rising" else "--", lw=1,
+                    label=f"{k + 1}: $P_+$ = {run.p_plus:g} ({s.trend})")
+    ax.axvspan(0, runs[0].meta["params"]["ramp_t_plus"] if runs else 20, color="0.9", zorder=0, lw=0)
+    ax.set_xlabel("$t_+$ (grey: flow ramp)")
+    ax.set_ylabel(r"$|v_{t,+}|$, top-layer mean streamwise velocity")
+    ax.set_title(f"Case {case}: top layer (dashed: below its initial value)", fontsize=8)
+    ax.legend(loc="lower right", ncol=1)
+    fig.tight_layout()
+    return fig
+
+
+def fig4(runs):
+    """Steady v_t+ against P+ for every case, with the power-law fit for P+ < 10."""
+    fig, ax = plt.subplots(figsize=(4.2, 3.2))
+    p_all, v_all = [], []
+    for case in sorted({r.case for r in runs}):
+        mine = [r for r in runs if r.case == case]
+        st = [steady_of(r) for r in mine]
+        p, v = np.array([r.p_plus for r in mine]), np.array([s.value for s in st])
+        err = np.array([s.spread for s in st])
+        pos = v > 0
+        ax.errorbar(p[pos], v[pos], yerr=np.minimum(err[pos], 0.999 * v[pos]), fmt=marker(case), ms=5,
+                    capsize=2, lw=0.8, label=f"Case {case} (d+ = {mine[0].meta['case']['d_plus']:.1f})")
+        p_all += list(p); v_all += list(v)
+    grid = np.geomspace(0.15, 30, 100)
+    try:
+        law = fit.power_law(p_all, v_all, below=reference.FIT_BELOW_P_PLUS)
+        ax.loglog(grid[grid < reference.FIT_BELOW_P_PLUS], law(grid[grid < reference.FIT_BELOW_P_PLUS]), "k-", lw=1,
+                  label=f"fit $P_+<10$: n = {law.n:.2f} [{law.n_interval[0]:.2f}, {law.n_interval[1]:.2f}],"
+                        f" C = {law.c:.2g} [{law.c_interval[0]:.2g}, {law.c_interval[1]:.2g}]")
+    except ValueError as e:
+        ax.text(0.05, 0.9, str(e), transform=ax.transAxes, fontsize=6)
+    ax.loglog(grid, reference.C_IMPLIED * grid ** reference.EXPONENT, ":", color="0.4", lw=1,
+              label=r"paper: $C P_+^3$, $v_{t,+}$ = 0.25 at $P_+$ = 3.6")
+    ax.set_xscale("log"); ax.set_yscale("log")
+    ax.set_xlabel("$P_+$, penetration depth (wall units)")
+    ax.set_ylabel(r"steady $v_{t,+}$ (bars: spread in the window)")
+    ax.legend(loc="upper left", fontsize=6)
+    fig.tight_layout()
+    return fig
+
+
+def nearest(runs, case, p_plus):
+    mine = [r for r in runs if r.case == case]
+    return min(mine, key=lambda r: abs(np.log(r.p_plus / p_plus))) if mine else None
+
+
+def fig5(runs, p_plus=reference.GYR_SCHMID_P_PLUS):
+    """Normalised in-bed profiles at P+ closest to 3.6 per case, with the slope change marked."""
+    fig, ax = plt.subplots(figsize=(4.2, 3.2))
+    for case in sorted({r.case for r in runs}):
+        run = nearest(runs, case, p_plus)
+        h, v = profiles.normalized(run)
+        line, = ax.semilogx(np.where(v > 0, v, np.nan), h, marker(case) + "-", ms=4, lw=0.8,
+                            label=f"Case {case}, $P_+$ = {run.p_plus:g}")
+        try:
+            h_break = profiles.slope_change(h, v)[0]
+            ax.axhline(h_break, color=line.get_color(), ls=":", lw=0.8)
+        except ValueError:
+            pass
+    ax.axhline(1 - reference.SLOPE_CHANGE_FRACTION, color="0.5", ls="--", lw=0.8, label="paper: slope change ~20 % down")
+    ax.set_xlabel(r"$\bar v_+ / u_{0,+}$ (time-averaged slice mean)")
+    ax.set_ylabel(r"$(y_+ + H_+)/H_+$")
+    ax.set_title("dotted: fitted slope change", fontsize=8)
+    ax.legend(loc="lower right", fontsize=6)
+    fig.tight_layout()
+    return fig
+
+
+def fig6(runs, case=5, p_values=(1.4, 3.6)):
+    """Particle (dashed) and fluid (solid) velocity profiles, one panel per P+."""
+    fig, axes = plt.subplots(1, len(p_values), figsize=(5.6, 3.0), sharey=True)
+    for ax, p, label in zip(np.atleast_1d(axes), p_values, "AB"):
+        run = nearest(runs, case, p)
+        if run is None:
+            continue
+        h = profiles.heights_plus(run)
+        ax.plot(run.profiles["u_plus"], h, "-", color="C0", lw=1, label="fluid $u_+$")
+        ax.plot(run.profiles["v_plus_mean"], h, "--", marker=".", ms=3, color="C3", lw=1, label=r"particles $\bar v_+$")
+        ax.axhline(run.bed_depth_plus, color="0.5", lw=0.6)
+        ax.axhline(reference.VANISH_HEIGHT_PLUS, color="0.5", ls=":", lw=0.8, label="paper: 28")
+        ax.set_title(f"({label}) Case {case}, $P_+$ = {run.p_plus:g}", fontsize=8)
+        ax.set_xlabel("velocity (wall units)")
+        ax.set_xlim(left=0)
+    np.atleast_1d(axes)[0].set_ylabel("$y_+ + H_+$ (grey: bed surface)")
+    np.atleast_1d(axes)[0].legend(loc="lower right", fontsize=6)
+    fig.tight_layout()
+    return fig
+
+
+FIGURES = {"fig3": fig3, "fig4": fig4, "fig5": fig5, "fig6": fig6}

@@ -1,0 +1,49 @@
+"""Regenerate every figure, Table 1 and report.md of a preset from its stored results.
+
+    /usr/bin/python3 -m analysis.make_all --preset quick [--results results]
+
+Writes results/<preset>/analysis/: fig3-fig6 (.png and .pdf), table1.csv, table1.md,
+report.md. Needs no YADE and runs nothing. Runs whose meta.json does not say complete are
+left out of everything, with a warning naming them.
+"""
+import argparse
+import os
+import sys
+
+import matplotlib.pyplot as plt
+
+from analysis import figures, report, results, runs as stored, table1
+
+
+def make_all(preset_dir, preset_name):
+    runs, skipped = stored.load(preset_dir)
+    if not runs:
+        print(f"error: no complete runs under {preset_dir}/runs", file=sys.stderr)
+        return 1
+    out = os.path.join(preset_dir, "analysis")
+    os.makedirs(out, exist_ok=True)
+    for name, make in figures.FIGURES.items():
+        fig = make(runs)
+        for ext in ("png", "pdf"):
+            tmp = os.path.join(out, f".tmp-{name}.{ext}")
+            fig.savefig(tmp, format=ext)
+            os.replace(tmp, os.path.join(out, f"{name}.{ext}"))
+        plt.close(fig)
+    table = table1.rows(runs)
+    results.atomic_write(os.path.join(out, "table1.csv"), table1.csv_text(table))
+    results.atomic_write(os.path.join(out, "table1.md"), table1.markdown(table))
+    results.atomic_write(os.path.join(out, "report.md"), report.report(preset_name, runs, skipped))
+    print(f"analysis: {len(runs)} runs -> {out} (fig3-fig6, table1, report.md)")
+    return 0
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--preset", default="quick")
+    p.add_argument("--results", default="results")
+    a = p.parse_args(argv)
+    return make_all(os.path.join(a.results, a.preset), a.preset)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

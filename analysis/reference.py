@@ -1,0 +1,38 @@
+"""What the paper reports and the published fits the package compares with, with sources.
+
+Every number here is quoted, not computed from our runs; the figure or section of the
+paper is given per claim (the paper's text is in ../shared/seed/).
+"""
+import numpy as np
+
+PAPER = "Yergey et al. (2010), Sedimentology 57, 418-428"
+
+# Fig. 3 (Case 5): the top-layer velocity falls from its initial value for P+ <= 1.4 and
+# rises for P+ >= 3.6, so the switch lies in (1.4, 3.6).
+THRESHOLD_P_PLUS = (1.4, 3.6)
+# Fig. 4: v_t+ = C P+^3 for P+ < 10, nearly five decades of v_t+ per case.
+EXPONENT = 3.0
+FIT_BELOW_P_PLUS = 10.0
+DECADES = 5.0
+# Computational results: at P+ = 3.6 (Gyr & Schmid 1997's observed slip u0+ ~ 3.6 at
+# d+ ~ 2.2) v_t+ ~ 0.25, against u+ ~ 13 at the top of the viscous sublayer (White 2006).
+GYR_SCHMID_P_PLUS = 3.6
+VT_AT_GYR_SCHMID = 0.25
+C_IMPLIED = VT_AT_GYR_SCHMID / GYR_SCHMID_P_PLUS ** 3      # ~5e-3
+# Fig. 5 (P+ = 3.6): ln v linear in the upper ~20 % of the bed, then an abrupt slope change.
+SLOPE_CHANGE_FRACTION = 0.20
+# Fig. 6 (Case 5, P+ = 3.6): particle velocity nearly vanishes below y+ + H+ = 28.
+VANISH_HEIGHT_PLUS = 28.0
+
+
+def soulsby_whitehouse(d, s=2.65, nu=1e-6, g=9.81):
+    """Critical Shields number, Soulsby & Whitehouse (1997): 0.30/(1 + 1.2 D*) + 0.055 (1 - exp(-0.020 D*))."""
+    d_star = d * ((s - 1) * g / nu ** 2) ** (1 / 3)
+    return 0.30 / (1 + 1.2 * d_star) + 0.055 * (1 - np.exp(-0.020 * d_star))
+
+
+def guo(r_star):
+    """Critical Shields number, Guo (2002) as quoted by Cao et al. (2006); R* = u* d/nu.
+
+    ln theta_c = -ln R* + 0.5003 ln(1 + (0.1359 R*)^2.5795) - 1.7148."""
+    return np.exp(-np.log(r_star) + 0.5003 * np.log(1 + (0.1359 * r_star) ** 2.5795) - 1.7148)

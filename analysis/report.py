@@ -1,0 +1,148 @@
+"""report.md: each quantitative claim of the paper beside the measured value and a verdict."""
+import numpy as np
+
+from analysis import fit, profiles, reference, steady
+from analysis.figures import nearest, steady_of
+
+FACTOR_TWO = 2.0   # the paper calls results insensitive within a factor-two change
+
+
+def claim_threshold(runs):
+    mine = sorted((r for r in runs if r.case == 5), key=lambda r: r.p_plus)
+    if not mine:
+        return "no Case 5 runs", "not testable"
+    trends = [(r.p_plus, steady_of(r).trend) for r in mine]
+    text = ", ".join(f"{p:g}: {t}" for p, t in trends)
+    lo, hi = reference.THRESHOLD_P_PLUS
+    ok = all(t == "falling" for p, t in trends if p <= lo) and all(t == "rising" for p, t in trends if p >= hi)
+    return text, "agrees" if ok else "differs"
+
+
+def claim_exponent(runs):
+    try:
+        law = fit.power_law([r.p_plus for r in runs], [steady_of(r).value for r in runs], reference.FIT_BELOW_P_PLUS)
+    except ValueError as e:
+        return str(e), "not testable", None
+    inside = law.n_interval[0] <= reference.EXPONENT <= law.n_interval[1]
+    text = (f"n = {law.n:.2f} (95 % CI {law.n_interval[0]:.2f} to {law.n_interval[1]:.2f}), C = {law.c:.3g}"
+            f" ({law.c_interval[0]:.3g} to {law.c_interval[1]:.3g}), {law.points} points")
+    return text, "agrees" if inside else "differs", law
+
+
+def claim_vt_at_36(runs):
+    run = nearest(runs, 5, reference.GYR_SCHMID_P_PLUS)
+    if run is None:
+        return "no Case 5 run", "not testable"
+    s = steady_of(run)
+    ratio = s.value / reference.VT_AT_GYR_SCHMID
+    verdict = "agrees (within a factor 2)" if 1 / FACTOR_TWO <= ratio <= FACTOR_TWO else "differs"
+    return f"{s.value:.3g} +- {s.stderr:.2g} at P+ = {run.p_plus:g} ({ratio:.2g} x the paper's)", verdict
+
+
+def claim_decades(runs):
+    spans = []
+    for case in sorted({r.case for r in runs}):
+        v = np.array([steady_of(r).value for r in runs if r.case == case])
+        v = v[v > 0]
+        if v.size >= 2:
+            spans.append((case, np.log10(v.max() / v.min())))
+    if not spans:
+        return "no case with two positive steady values", "not testable"
+    text = ", ".join(f"case {c}: {s:.1f}" for c, s in spans)
+    return text, "agrees" if all(abs(s - reference.DECADES) <= 1 for _, s in spans) else "differs"
+
+
+def claim_slope_change(runs):
+    out = []
+    for case in sorted({r.case for r in runs}):
+        run = nearest(runs, case, reference.GYR_SCHMID_P_PLUS)
+        try:
+            h, v = profiles.normalized(run)
+            out.append((case, run.p_plus, profiles.slope_change(h, v)[1]))
+        except ValueError:
+            continue
+    if not out:
+        return "too few slices with motion", "not testable"
+    text = ", ".join(f"case {c} (P+ = {p:g}): {100 * f:.0f} %" for c, p, f in out)
+    return text, "agrees" if all(0.1 <= f <= 0.3 for _, _, f in out) else "differs"
+
+
+def claim_vanish(runs):
+    run = nearest(runs, 5, reference.GYR_SCHMID_P_PLUS)
+    if run is None:
+        return "no Case 5 run", "not testable"
+    h = profiles.vanish_height(profiles.heights_plus(run), run.profiles["v_plus_mean"], run.p_plus)
+    text = f"{h:.1f} (slices below move < {100 * profiles.VANISH_FRACTION:g} % of u0+; bed H+ = {run.bed_depth_plus:.1f})"
+    if run.bed_depth_plus < reference.VANISH_HEIGHT_PLUS:
+        return text, "not testable: this bed is shallower than 28 wall units"
+    return text, "agrees" if abs(h / reference.VANISH_HEIGHT_PLUS - 1) <= 0.25 else "differs"
+
+
+def claim_lag(runs):
+    out = [(p, profiles.lags_everywhere(r)) for p in (1.4, 3.6) for r in [nearest(runs, 5, p)] if r is not None]
+    if not out:
+        return "no Case 5 runs", "not testable"
+    return ", ".join(f"P+ = {p:g}: {'lag' if lag else 'lead somewhere'}" for p, lag in out), \
+        "agrees" if all(lag for _, lag in out) else "differs"
+
+
+WHY = {
+    "threshold": "the switch depends on how large the settling residual is, so on the settle criterion and the bed",
+    "exponent": "small cell and one bed per case (no ensemble); lift model; the soft contacts chosen for the paper's time step",
+    "vt": "see 'Where the model is fragile': lift, momentum budget, surface definition and cell size all move v_t+",
+    "decades": "the range of P+ and how close the lowest P+ sits to the settling residual",
+    "slope": "bed depth and cell size (quick/study beds are a few diameters deep)",
+    "vanish": "bed depth: a bed shallower than the paper's cannot show it",
+    "lag": "a sphere lifted above the surface can outrun the mean flow at its centre height",
+}
+
+
+def fragility(runs):
+    lines = ["| run | lift | momentum budget (bed drag / tau_w) | max speed in window (u*) | spheres in top layer |",
+             "|---|---|---|---|---|"]
+    for r in runs:
+        s = steady_of(r)
+        window = r.series["t_plus"] >= s.start
+        mb = r.meta.get("momentum_budget", {}).get("ratio", float("nan"))
+        lines.append(f"| {r.name} | {'on' if r.meta['params']['lift'] else 'off'} | {mb:.3g} | "
+                     f"{r.series['max_speed_plus'][window].max():.3g} | {r.series['n_top'][window].mean():.0f} |")
+    return "\n".join(lines)
+
+
+def per_run(runs):
+    lines = ["| case | P+ | steady v_t+ | stderr | spread | initial | trend | window t+ >= |", "|---|---|---|---|---|---|---|---|"]
+    for r in runs:
+        s = steady_of(r)
+        lines.append(f"| {r.case} | {r.p_plus:g} | {s.value:.3g} | {s.stderr:.2g} | {s.spread:.2g} | {s.initial:.2g} |"
+                     f" {s.trend} | {s.start:.1f} |")
+    return "\n".join(lines)
+
+
+def report(preset_name, runs, skipped):
+    exponent = claim_exponent(runs)
+    claims = [
+        ("Fig. 3: Case 5 trend switches between P+ = 1.4 and 3.6", "falling for P+ <= 1.4, rising for P+ >= 3.6",
+         *claim_threshold(runs), WHY["threshold"]),
+        ("Fig. 4: v_t+ = C P+^n for P+ < 10", "n ~ 3", exponent[0], exponent[1], WHY["exponent"]),
+        ("v_t+ at Gyr & Schmid's P+ = 3.6", "~0.25 (C ~ 5e-3)", *claim_vt_at_36(runs), WHY["vt"]),
+        ("Fig. 4: span of v_t+ over a case's P+ (decades)", "nearly 5", *claim_decades(runs), WHY["decades"]),
+        ("Fig. 5: depth of the slope change in ln v", "~20 % of the bed", *claim_slope_change(runs), WHY["slope"]),
+        ("Fig. 6: particles nearly still below y+ + H+ (Case 5, P+ = 3.6)", "28", *claim_vanish(runs), WHY["vanish"]),
+        ("Fig. 6: particles lag the fluid everywhere (Case 5)", "at P+ = 1.4 and 3.6", *claim_lag(runs), WHY["lag"]),
+    ]
+    meta = runs[0].meta if runs else {}
+    text = [f"# Reproduction report: preset `{preset_name}`", "",
+            f"Paper: {reference.PAPER}. Runs included: {len(runs)}; left out (not complete): "
+            f"{', '.join(skipped) if skipped else 'none'}.",
+            f"YADE {meta.get('yade_version', '?')}, package commit {meta.get('git_commit', '?')}, "
+            f"seeds {sorted({r.meta['params']['seed'] for r in runs})}, {meta.get('threads', '?')} thread(s).", "",
+            "Steady values: " + steady.__doc__.strip().split("\n\n")[0].replace("\n", " "), "",
+            "## The paper's claims against this reproduction", "",
+            "| claim | paper | measured | verdict | what could explain a difference |", "|---|---|---|---|---|"]
+    text += [f"| {c} | {p} | {m} | {v} | {w if not v.startswith('agrees') else ''} |" for c, p, m, v, w in claims]
+    text += ["", "## Steady top-layer velocity per run", "", per_run(runs), "",
+             "## Where the model is fragile", "",
+             "The prescribed profile is not momentum-balanced: the bed's drag on the fluid per unit area is "
+             "compared with the wall shear stress tau_w = rho u*^2 it should carry (at the end of each run).", "",
+             fragility(runs), ""]
+    return "\n".join(text)

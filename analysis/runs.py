@@ -1,0 +1,44 @@
+"""Loading a preset's stored runs; incomplete or failed runs are left out, by name."""
+import glob
+import os
+import sys
+from dataclasses import dataclass
+
+from analysis import results
+
+
+@dataclass
+class Run:
+    name: str
+    meta: dict
+    series: dict      # timeseries.csv columns
+    profiles: dict    # profiles.csv columns
+
+    @property
+    def case(self):
+        return self.meta["params"]["case"]
+
+    @property
+    def p_plus(self):
+        return self.meta["params"]["P_plus"]
+
+    @property
+    def bed_depth_plus(self):
+        return self.meta["bed_depth_plus"]
+
+
+def load(preset_dir, warn=sys.stderr):
+    """Complete runs under preset_dir/runs, sorted by (case, P+); warns about the rest."""
+    runs, skipped = [], []
+    for folder in sorted(glob.glob(os.path.join(preset_dir, "runs", "*"))):
+        name = os.path.basename(folder)
+        meta_path = os.path.join(folder, "meta.json")
+        meta = results.read_json(meta_path) if os.path.exists(meta_path) else {"status": "no meta.json"}
+        if meta.get("status") != "complete":
+            skipped.append(f"{name} ({meta.get('status', 'unknown')})")
+            continue
+        runs.append(Run(name, meta, results.read_csv(os.path.join(folder, "timeseries.csv")),
+                        results.read_csv(os.path.join(folder, "profiles.csv"))))
+    if skipped and warn is not None:
+        print(f"warning: left out of every figure, not complete: {', '.join(skipped)}", file=warn)
+    return sorted(runs, key=lambda r: (r.case, r.p_plus)), skipped

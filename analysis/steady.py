@@ -1,0 +1,46 @@
+"""Steady-state value of a run's top-layer velocity and its trend (paper Figs. 3 and 4).
+
+Steady window: the last third of the run, but never before the ramp has finished
+(t+ >= ramp_t_plus). The steady value is the window's mean; its spread is the standard
+deviation of the window, and its uncertainty the standard error of the means of four
+equal blocks of the window (blocks, because successive samples are correlated).
+Initial value: the mean of |v_t+| over t+ <= 1, when the ramp is below 1 % of the flow:
+the settling residual the paper mentions. The trend is "rising" when the steady value is
+above the initial value, "falling" otherwise (the paper's solid and dashed lines in Fig. 3).
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+INITIAL_T_PLUS = 1.0
+WINDOW_FRACTION = 1.0 / 3.0
+BLOCKS = 4
+
+
+@dataclass(frozen=True)
+class Steady:
+    value: float
+    spread: float
+    stderr: float
+    start: float
+    initial: float
+
+    @property
+    def trend(self):
+        return "rising" if self.value > self.initial else "falling"
+
+
+def window_start(t, ramp_t_plus):
+    return max(float(ramp_t_plus), float(t[-1]) - WINDOW_FRACTION * (float(t[-1]) - float(t[0])))
+
+
+def steady(t, v, ramp_t_plus=20.0):
+    """Steady value of the signal v(t); the window starts at the ramp's end at the earliest."""
+    t, v = np.asarray(t, dtype=float), np.asarray(v, dtype=float)
+    start = window_start(t, ramp_t_plus)
+    w = v[t >= start]
+    if w.size < BLOCKS:
+        raise ValueError(f"steady: only {w.size} samples after t+ = {start:g}; run longer than the ramp")
+    blocks = [b.mean() for b in np.array_split(w, BLOCKS)]
+    initial = float(np.mean(np.abs(v[t <= INITIAL_T_PLUS])))
+    return Steady(float(w.mean()), float(w.std()), float(np.std(blocks, ddof=1) / np.sqrt(BLOCKS)), start, initial)

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The whole study end to end: install what is missing, build each bed once, run the
+# preset's flow runs with yade-batch, then regenerate figures, tables and the report.
+#   ./run_all.sh                      quick preset (Case 5, six P+; about 10 minutes here)
+#   ./run_all.sh --preset smoke|quick|study|paper [--jobs N]
+#   ./run_all.sh --figures-only       analysis of stored results only, no simulation
+# Safe to re-run: built beds and complete runs are skipped. Exits non-zero on any failure.
+set -euo pipefail
+cd "$(dirname "$0")"
+preset=quick; jobs=2; figures_only=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --preset) preset=${2:?--preset needs a name}; shift 2 ;;
+    --jobs) jobs=${2:?--jobs needs a number}; shift 2 ;;
+    --figures-only) figures_only=1; shift ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    *) echo "run_all.sh: unknown option '$1' (allowed: --preset smoke|quick|study|paper, --jobs N, --figures-only)" >&2; exit 2 ;;
+  esac
+done
+case "$preset" in smoke|quick|study|paper) ;; *) echo "run_all.sh: preset '$preset' unknown (allowed: smoke, quick, study, paper)" >&2; exit 2 ;; esac
+[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "run_all.sh: jobs '$jobs' must be a whole number >= 1" >&2; exit 2; }
+tools/install.sh
+PY=/usr/bin/python3
+status=0
+if [ "$figures_only" -eq 0 ]; then
+  $PY -m yade_scripts.study beds --preset "$preset" --jobs "$jobs"
+  mkdir -p "results/$preset/logs"             # yade-batch hangs if the log folder is missing
+  tools/yade-batch-local --job-threads=1 -j "$jobs" --executable tools/yade-job \
+    --log "results/$preset/logs/@.log" "yade_scripts/$preset.table" yade_scripts/flow_run.py
+  $PY -m yade_scripts.study check --preset "$preset" || status=1
+fi
+$PY -m analysis.make_all --preset "$preset" || status=1
+echo "results: results/$preset (figures, tables and report.md in results/$preset/analysis)"
+exit $status

@@ -1,0 +1,88 @@
+"""Orchestration of a preset's study, for run_all.sh: build missing beds, check the runs.
+
+    /usr/bin/python3 -m yade_scripts.study beds  --preset quick --jobs 2
+    /usr/bin/python3 -m yade_scripts.study check --preset quick
+
+``beds`` builds each (case, seed) bed the preset's table needs, once: a bed with a
+bed.json is reused. ``check`` prints each run's status from its meta.json and exits 1
+if any run is missing, failed or incomplete (yade-batch itself exits 0 when jobs fail).
+"""
+import argparse
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+from analysis import results
+from yade_scripts import tables
+from yade_scripts.presets import preset
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PYTHON = "/usr/bin/python3"
+
+
+def table_rows(preset_name):
+    return tables.read(os.path.join(HERE, preset(preset_name).table))
+
+
+def bed_folder(root, preset_name, case, seed):
+    return os.path.join(root, preset_name, "beds", f"case{case}_seed{seed}")
+
+
+def build_beds(preset_name, jobs, root="results"):
+    needed = sorted({(r["case"], r["seed"]) for r in table_rows(preset_name)})
+    todo = [(c, s) for c, s in needed if not os.path.exists(os.path.join(bed_folder(root, preset_name, c, s), "bed.json"))]
+    print(f"beds: {len(needed)} needed, {len(needed) - len(todo)} already built, {len(todo)} to build", flush=True)
+
+    def build(cs):
+        folder = bed_folder(root, preset_name, *cs)
+        os.makedirs(folder, exist_ok=True)
+        cmd = [PYTHON, os.path.join(HERE, "build_bed.py"), "--case", str(cs[0]), "--preset", preset_name,
+               "--seed", str(cs[1]), "--out", folder]
+        with open(os.path.join(folder, "build.log"), "w") as log:
+            code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
+        print(f"bed case {cs[0]} seed {cs[1]}: {'built' if code == 0 else 'FAILED'} (log {folder}/build.log)", flush=True)
+        return code
+
+    with ThreadPoolExecutor(max(1, jobs)) as pool:
+        codes = list(pool.map(build, todo))
+    return 1 if any(codes) else 0
+
+
+def run_status(root, preset_name, description):
+    path = os.path.join(root, preset_name, "runs", description, "meta.json")
+    return results.read_json(path).get("status", "unknown") if os.path.exists(path) else "missing"
+
+
+def check(preset_name, root="results"):
+    rows = table_rows(preset_name)
+    bad = []
+    for r in rows:
+        status = run_status(root, preset_name, r["description"])
+        if status != "complete":
+            bad.append(r["description"])
+        print(f"  {r['description']:28s} {status}")
+    print(f"runs: {len(rows) - len(bad)} of {len(rows)} complete" + (f"; not complete: {', '.join(bad)}" if bad else ""))
+    return 1 if bad else 0
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("command", choices=("beds", "check"))
+    p.add_argument("--preset", default="quick")
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--results", default="results")
+    a = p.parse_args(argv)
+    try:
+        preset(a.preset)
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    if a.jobs < 1:
+        print(f"error: jobs: {a.jobs} must be >= 1", file=sys.stderr)
+        return 2
+    return build_beds(a.preset, a.jobs, a.results) if a.command == "beds" else check(a.preset, a.results)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
