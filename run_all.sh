@@ -4,31 +4,34 @@
 #   ./run_all.sh                      quick preset (Case 5, six P+; about 10 minutes here)
 #   ./run_all.sh --preset smoke|quick|study|paper [--jobs N]
 #   ./run_all.sh --figures-only       analysis of stored results only, no simulation
+#   ./run_all.sh --results DIR        keep beds, runs and analysis under DIR (default: results)
 # Safe to re-run: built beds and complete runs are skipped. Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")"
-preset=quick; jobs=2; figures_only=0
+preset=quick; jobs=2; figures_only=0; out=results
 while [ $# -gt 0 ]; do
   case "$1" in
     --preset) preset=${2:?--preset needs a name}; shift 2 ;;
     --jobs) jobs=${2:?--jobs needs a number}; shift 2 ;;
     --figures-only) figures_only=1; shift ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
-    *) echo "run_all.sh: unknown option '$1' (allowed: --preset smoke|quick|study|paper, --jobs N, --figures-only)" >&2; exit 2 ;;
+    --results) out=${2:?--results needs a folder}; shift 2 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    *) echo "run_all.sh: unknown option '$1' (allowed: --preset smoke|quick|study|paper, --jobs N, --figures-only, --results DIR)" >&2; exit 2 ;;
   esac
 done
 case "$preset" in smoke|quick|study|paper) ;; *) echo "run_all.sh: preset '$preset' unknown (allowed: smoke, quick, study, paper)" >&2; exit 2 ;; esac
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "run_all.sh: jobs '$jobs' must be a whole number >= 1" >&2; exit 2; }
 tools/install.sh
 PY=/usr/bin/python3
+export STUDY_RESULTS="$out"                 # read by yade_scripts/flow_run.py
 status=0
 if [ "$figures_only" -eq 0 ]; then
-  $PY -m yade_scripts.study beds --preset "$preset" --jobs "$jobs"
-  mkdir -p "results/$preset/logs"             # yade-batch hangs if the log folder is missing
+  $PY -m yade_scripts.study beds --preset "$preset" --jobs "$jobs" --results "$out"
+  mkdir -p "$out/$preset/logs"                # yade-batch hangs if the log folder is missing
   tools/yade-batch-local --job-threads=1 -j "$jobs" --executable tools/yade-job \
-    --log "results/$preset/logs/@.log" "yade_scripts/$preset.table" yade_scripts/flow_run.py
-  $PY -m yade_scripts.study check --preset "$preset" || status=1
+    --log "$out/$preset/logs/@.log" "yade_scripts/$preset.table" yade_scripts/flow_run.py
+  $PY -m yade_scripts.study check --preset "$preset" --results "$out" || status=1
 fi
-$PY -m analysis.make_all --preset "$preset" || status=1
-echo "results: results/$preset (figures, tables and report.md in results/$preset/analysis)"
+$PY -m analysis.make_all --preset "$preset" --results "$out" || status=1
+echo "results: $out/$preset (figures, tables and report.md in $out/$preset/analysis)"
 exit $status

@@ -13,12 +13,14 @@ rebuilds its coupling on the first call; permanent forces are not saved by YADE,
 loaded scene gets them back at that call. Fixed spheres (floor, fixed bottom row, lid) get
 no fluid force; lid spheres are moved with the fluid velocity at their height.
 
-This is the only module of ``engines`` that imports YADE.
+This is the only module of ``engines`` that imports YADE (through engines.yade_boot).
 """
 import json
 from dataclasses import dataclass, asdict, field
 
 import numpy as np
+
+from . import yade_boot  # noqa: F401  (makes YADE importable, one thread by default)
 from yade import O, PyRunner, Vector3
 
 from . import concentration, forces, profile

@@ -1,4 +1,6 @@
-"""Small YADE scenes for the headless tests (imports YADE through yade_scripts.boot)."""
+"""Small YADE scenes for the headless tests (YADE imported through engines.yade_boot)."""
+import os
+
 import numpy as np
 
 from yade_scripts import scene
@@ -6,6 +8,7 @@ from yade import O, utils, Vector3
 
 from engines import coupling, units
 
+REPO_ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASE = units.case(5)
 D = CASE.d
 SHEAR = CASE.shear_rate

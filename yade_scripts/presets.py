@@ -5,6 +5,7 @@ unit ``wall`` means wall units nu/u* as in the paper (the sphere count then vari
 60 000 to 144 000 in the paper's domain). The lid (the paper's top wall, moving with the
 fluid) sits ``lid_plus`` wall units above the bottom in every preset, as in the paper.
 """
+import os
 from dataclasses import dataclass, asdict
 
 
@@ -41,3 +42,12 @@ def preset(name):
     if name not in PRESETS:
         raise ValueError(f"preset: {name!r} is not a preset (allowed: {', '.join(PRESETS)})")
     return PRESETS[name]
+
+
+def bed_folder(root, preset_name, case, seed):
+    """Where the bed of (case, seed) of a preset is kept, built once and reused."""
+    return os.path.join(root, preset_name, "beds", f"case{case}_seed{seed}")
+
+
+def run_folder(root, preset_name, description):
+    return os.path.join(root, preset_name, "runs", description)

@@ -9,13 +9,12 @@ import math
 
 import numpy as np
 
-from yade_scripts import boot  # noqa: F401  (imports YADE)
+from engines import coupling, units
+from engines.yade_boot import VERSION  # noqa: F401  (YADE's version, for the records)
 from yade import (O, Vector3, Matrix3, utils, FrictMat, ForceResetter, InsertionSortCollider,
                   Bo1_Sphere_Aabb, InteractionLoop, Ig2_Sphere_Sphere_ScGeom,
                   Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin,
                   NewtonIntegrator)
-
-from engines import coupling, units
 
 RESTITUTION = 0.65          # paper, after Schmeeckle & Nelson (2003)
 FRICTION = 0.5              # sliding coefficient mu_f: not given by the paper; quartz on quartz

@@ -15,7 +15,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 from analysis import results
 from yade_scripts import tables
-from yade_scripts.presets import preset
+from yade_scripts.presets import bed_folder, preset, run_folder
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PYTHON = "/usr/bin/python3"
@@ -23,10 +23,6 @@ PYTHON = "/usr/bin/python3"
 
 def table_rows(preset_name):
     return tables.read(os.path.join(HERE, preset(preset_name).table))
-
-
-def bed_folder(root, preset_name, case, seed):
-    return os.path.join(root, preset_name, "beds", f"case{case}_seed{seed}")
 
 
 def build_beds(preset_name, jobs, root="results"):
@@ -50,7 +46,7 @@ def build_beds(preset_name, jobs, root="results"):
 
 
 def run_status(root, preset_name, description):
-    path = os.path.join(root, preset_name, "runs", description, "meta.json")
+    path = os.path.join(run_folder(root, preset_name, description), "meta.json")
     return results.read_json(path).get("status", "unknown") if os.path.exists(path) else "missing"
 
 

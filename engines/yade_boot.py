@@ -1,5 +1,7 @@
 """Import YADE the same way under ``yade -n -x script.py`` and ``/usr/bin/python3 script.py``.
 
+Imported first by engines.coupling, the one module of the package that needs YADE.
+
 Debian 12's python3-yade links /usr/lib/python3/dist-packages/yade to a folder that does
 not exist (.../yade/py instead of .../yade-double/py), so a plain ``import yade`` fails
 under /usr/bin/python3; the real folder is added here. One OpenMP thread unless the

@@ -1,0 +1,100 @@
+"""Analysis on synthetic results with known answers (no YADE)."""
+import io
+import os
+
+import numpy as np
+import pytest
+
+from analysis import fit, make_all, profiles, runs as stored, steady
+from tests import synthetic
+
+
+def test_power_law_with_known_exponent_is_recovered_within_its_interval():
+    # given v = 5e-3 P^3 with 20 % log-normal scatter
+    rng = np.random.default_rng(1)
+    p = np.repeat([0.36, 0.71, 1.4, 3.6, 7.1], 6)
+    v = 5e-3 * p ** 3 * np.exp(0.2 * rng.normal(size=p.size))
+    law = fit.power_law(np.append(p, 14.2), np.append(v, 1e9), below=10)   # the P+ > 10 point is left out
+    assert law.n_interval[0] < 3.0 < law.n_interval[1]
+    assert law.c_interval[0] < 5e-3 < law.c_interval[1]
+    assert law.points == p.size and law.n_interval[1] - law.n_interval[0] < 0.3
+
+
+def test_power_law_refuses_too_few_points():
+    with pytest.raises(ValueError, match="fit"):
+        fit.power_law([1, 2], [1, 8])
+
+
+def test_steady_value_of_a_relaxing_signal():
+    t = np.arange(0, 60.01, 0.1)
+    rng = np.random.default_rng(2)
+    v = 0.3 * (1 - np.exp(-t / 4)) + 0.01 * rng.normal(size=t.size)
+    s = steady.steady(t, v, ramp_t_plus=20)
+    assert s.start == pytest.approx(40.0)                     # last third, after the ramp
+    assert s.value == pytest.approx(0.3, abs=3 * s.stderr + 1e-3)
+    assert s.spread == pytest.approx(0.01, rel=0.2)
+    assert s.trend == "rising"
+    falling = steady.steady(t, 0.05 * np.exp(-t / 3) + 1e-4, ramp_t_plus=20)
+    assert falling.trend == "falling"
+
+
+def test_steady_window_never_starts_inside_the_ramp():
+    t = np.arange(0, 24.01, 0.1)
+    assert steady.steady(t, np.ones_like(t), ramp_t_plus=20).start == pytest.approx(20.0)
+    with pytest.raises(ValueError, match="steady"):
+        steady.steady(t[t < 19], np.ones((t < 19).sum()), ramp_t_plus=20)
+
+
+def test_fig5_normalisation_and_slope_change(tmp_path):
+    synthetic.write_run(str(tmp_path), "x", 5, 3.6, 0.25, bed_depth=30.0, break_fraction=0.2)
+    run = stored.load(str(tmp_path / "x"))[0][0]
+    h, v = profiles.normalized(run)
+    assert h.max() <= 1 and h.min() > 0
+    # height is (y+ + H+)/H+ and the velocity is divided by u0+ = P+
+    y = run.profiles["y_plus"]
+    i = np.argmin(np.abs(y + 3.25))
+    assert (y[i] + 30) / 30 in h
+    assert v[np.argmin(np.abs(h - (y[i] + 30) / 30))] == pytest.approx(run.profiles["v_plus_mean"][i] / 3.6)
+    h_break, depth, s_up, s_low = profiles.slope_change(h, v)
+    assert depth == pytest.approx(0.2, abs=0.02)
+    assert s_up == pytest.approx(1 / 0.05, rel=0.03) and s_low == pytest.approx(1 / 0.5, rel=0.05)
+
+
+def test_vanish_height():
+    h = np.arange(0.5, 30, 1.0)
+    v = np.where(h < 20, 1e-4, 1.0)
+    assert profiles.vanish_height(h, v, u0_plus=3.6) == pytest.approx(19.5)
+    assert profiles.vanish_height(h, np.ones_like(h), u0_plus=3.6) == 0.0
+
+
+def test_incomplete_runs_are_left_out_by_name(tmp_path):
+    root = str(tmp_path)
+    synthetic.write_run(root, "x", 5, 3.6, 0.25)
+    synthetic.write_run(root, "x", 5, 7.1, 2.0, status="running")
+    synthetic.write_run(root, "x", 5, 1.4, 0.01, status="failed: blow-up at t+ = 3")
+    warn = io.StringIO()
+    runs, skipped = stored.load(os.path.join(root, "x"), warn=warn)
+    assert [r.p_plus for r in runs] == [3.6]
+    assert len(skipped) == 2 and "case5_P7.1_seed1 (running)" in warn.getvalue()
+    assert "case5_P1.4_seed1" in warn.getvalue()
+
+
+def test_make_all_writes_every_figure_table_and_report(tmp_path):
+    root = str(tmp_path)
+    for case in (4, 5):
+        for p in (0.36, 0.71, 1.4, 3.6, 7.1, 14.2):
+            synthetic.write_run(root, "s", case, p, 5e-3 * p ** 3, noise=0.02, seed=int(10 * p) + case)
+    synthetic.write_run(root, "s", 6, 3.6, 0.2, status="running")
+    assert make_all.make_all(os.path.join(root, "s"), "s") == 0
+    out = tmp_path / "s" / "analysis"
+    for name in ("fig3", "fig4", "fig5", "fig6"):
+        assert (out / f"{name}.png").stat().st_size > 10000 and (out / f"{name}.pdf").exists()
+    report = (out / "report.md").read_text()
+    assert "case6_P3.6_seed1 (running)" in report
+    assert "n = 3.0" in report or "n = 2.9" in report
+    assert "| 5 | 3.6 |" in report
+    assert (out / "table1.csv").read_text().count("\n") == 7
+
+
+def test_make_all_without_runs_fails(tmp_path):
+    assert make_all.make_all(str(tmp_path / "none"), "none") == 1

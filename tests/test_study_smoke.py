@@ -1,0 +1,99 @@
+"""The smoke preset end to end (./run_all.sh, headless), its bed, and a regression run."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from analysis import results
+from engines import coupling, measures, units
+from tests.yade_env import REPO_ROOT
+from yade import O
+from yade_scripts import flow
+from yade_scripts.presets import bed_folder, run_folder
+
+REFERENCE = os.path.join(os.path.dirname(__file__), "reference", "smoke.json")
+AT_REST_U_STAR = 1e-3        # a settled bed: mean sphere speed below this many u*
+REGRESSION_RTOL = 1e-6       # one thread, fixed seed: same binary gives the same numbers
+CASE = units.case(5)
+
+
+@pytest.fixture(scope="module")
+def smoke(tmp_path_factory):
+    root = str(tmp_path_factory.mktemp("results"))
+    proc = subprocess.run(["./run_all.sh", "--preset", "smoke", "--results", root], cwd=REPO_ROOT,
+                          capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return root, proc.stdout
+
+
+def test_smoke_leaves_every_file(smoke):
+    root, out = smoke
+    bed = os.path.join(bed_folder(root, "smoke", 5, 1))
+    assert os.path.exists(os.path.join(bed, "bed.yade.gz"))
+    for name in ("case5_P3.6_seed1", "case5_P0.71_seed1"):
+        run = run_folder(root, "smoke", name)
+        for f in ("timeseries.csv", "profiles.csv", "meta.json"):
+            assert os.path.getsize(os.path.join(run, f)) > 100
+        assert any(f.endswith(".vtk") for f in os.listdir(run))
+        meta = results.read_json(os.path.join(run, "meta.json"))
+        assert meta["status"] == "complete" and meta["threads"] == 1 and meta["yade_version"] == "2023.02a"
+        assert {"seed", "case", "P_plus"} <= set(meta["params"]) and meta["git_commit"]
+        series = results.read_csv(os.path.join(run, "timeseries.csv"))
+        assert series["t_plus"][-1] == pytest.approx(1.5) and np.isfinite(series["vt_plus"]).all()
+    for f in ("fig3.png", "fig4.png", "fig5.png", "fig6.png", "table1.md", "report.md"):
+        assert os.path.exists(os.path.join(root, "smoke", "analysis", f))
+    log = open(os.path.join(root, "smoke", "logs", "case5_P3.6_seed1.log")).read()
+    assert "t+ =" in log and "%" in log and "ETA" in log        # progress of each run, in its log
+    assert "runs: 2 of 2 complete" in out
+
+
+def test_bed_metadata_carries_porosity_depth_overlap_and_criterion(smoke):
+    bed = results.read_json(os.path.join(bed_folder(smoke[0], "smoke", 5, 1), "bed.json"))
+    assert bed["settle"]["mean_speed_u_star"] < AT_REST_U_STAR
+    assert "mean |v|" in bed["settle"]["criterion"]
+    assert 0 < bed["max_relative_overlap"] < 0.01
+    assert set(bed["surface_m"]) == set(measures.SURFACE_METHODS)
+    assert bed["surface_m"]["mean_top"] < bed["surface_m"]["max"]
+    phi = np.array(bed["porosity_profile"]["phi"])
+    assert 0.45 < phi.max() < 0.75 and phi[-1] == 0
+    assert bed["bed_depth_d"]["max"] > 2.5 and bed["medium"] == "fluid"
+
+
+def load_smoke_bed(root):
+    bed = flow.load_bed(bed_folder(root, "smoke", 5, 1), CASE)
+    return bed
+
+
+def bed_speeds():
+    return np.array([b.state.vel.norm() for b in O.bodies if b.dynamic and b.mask == coupling.MASK_BED])
+
+
+def test_settled_bed_is_at_rest(smoke):
+    load_smoke_bed(smoke[0])
+    assert bed_speeds().mean() / CASE.u_star < AT_REST_U_STAR
+
+
+def test_with_the_flow_off_the_top_layer_stays_at_rest(smoke):
+    bed = load_smoke_bed(smoke[0])
+    flow.fix_bottom_row(bed, CASE.d)
+    surface = bed["surface_m"]["max"]
+    hydro = flow.install(CASE, bed, surface, 3.6, 50, ramp_t_plus=0.0)
+    coupling.set_params(shear_rate=0.0)                 # quiescent fluid: no flow at all
+    top = [b for b in O.bodies if b.dynamic and b.state.pos[2] > surface - 2 * CASE.d]
+    assert top and hydro.shear_rate > 0
+    for _ in range(5):
+        O.run(int(0.4 * CASE.time / O.dt), True)
+        mean = np.mean([abs(b.state.vel[0]) for b in top]) / CASE.u_star
+        assert mean < AT_REST_U_STAR
+
+
+def test_smoke_run_reproduces_stored_reference_numbers(smoke):
+    ref = json.load(open(REFERENCE))
+    root = smoke[0]
+    bed = results.read_json(os.path.join(bed_folder(root, "smoke", 5, 1), "bed.json"))
+    assert bed["n_spheres"] == ref["n_spheres"]
+    for name, expected in ref["final_vt_plus"].items():
+        meta = results.read_json(os.path.join(run_folder(root, "smoke", name), "meta.json"))
+        assert meta["final_vt_plus"] == pytest.approx(expected, rel=REGRESSION_RTOL, abs=1e-12)

@@ -1,0 +1,115 @@
+"""The pieces of a flow run (yade_scripts/flow_run.py), importable for tests and tools.
+
+A flow run loads a settled bed, fixes its bottom row, switches on the prescribed profile
+with the fluid forces, and samples the top-layer velocity and slice profiles.
+"""
+import os
+import warnings
+
+import numpy as np
+
+from yade_scripts import scene
+from yade import O
+
+from analysis import results
+from engines import concentration, coupling, measures, profile
+
+FIXED_ROW_D = 0.6         # bed spheres with centres this many d above the floor's top are fixed
+PROFILE_SLICE_D = 0.5     # slice thickness of the in-bed profiles, d
+PROFILE_ABOVE_D = 4.0     # profiles reach this many d above the bed surface
+
+
+def load_bed(folder, case):
+    """O.load the bed in ``folder`` after checking it exists and belongs to ``case``."""
+    path = os.path.join(folder, "bed.yade.gz")
+    if not os.path.exists(path) or not os.path.exists(os.path.join(folder, "bed.json")):
+        raise SystemExit(f"bed: {path} is missing; build it with yade_scripts/build_bed.py "
+                         f"--case {case.case} --out {folder}")
+    bed = results.read_json(os.path.join(folder, "bed.json"))
+    if bed["case"]["case"] != case.case or bed["case"]["convention"] != case.convention:
+        raise SystemExit(f"bed: {path} belongs to case {bed['case']['case']} ({bed['case']['convention']}), "
+                         f"not case {case.case} ({case.convention})")
+    O.load(path)
+    return bed
+
+
+def fix_bottom_row(bed, d):
+    """The paper fixes the bottom row of particles: here the spheres resting on the floor."""
+    limit = bed["bottom_m"] + FIXED_ROW_D * d
+    fixed = [b for b in O.bodies if b.mask == coupling.MASK_BED and b.state.pos[2] < limit]
+    for b in fixed:
+        b.dynamic = False
+        b.state.vel = b.state.angVel = (0, 0, 0)
+    return len(fixed)
+
+
+def hydro_params(case, bed, surface, p_plus, **options):
+    """Coupling parameters of the prescribed flow over ``bed``; the ramp starts now."""
+    return coupling.HydroParams(
+        surface=surface, shear_rate=case.shear_rate, penetration=p_plus * case.length, slice_z0=-case.d,
+        slice_dz=bed["slice_dz_m"], n_slices=bed["n_slices"], time_unit=case.time, flow_start=O.time,
+        rho_fluid=case.rho_fluid, mu=case.rho_fluid * case.nu, gravity=[0.0, 0.0, -case.gravity], **options)
+
+
+def momentum_budget(case, area):
+    """Streamwise fluid force on the free spheres per unit bed area, against tau_w = rho u*^2.
+
+    The paper prescribes the flow; nothing makes the bed's drag balance the flow's shear
+    stress. A ratio far from 1 measures how far the prescribed profile is from momentum
+    balance."""
+    force, _ = coupling.current().compute()
+    per_area = float(force[:, 0].sum()) / area
+    tau_w = case.rho_fluid * case.u_star ** 2
+    return dict(fluid_force_per_area_pa=per_area, tau_w_pa=tau_w, ratio=per_area / tau_w)
+
+
+class Recorder:
+    """Samples the time series and the slice profiles of the bed spheres."""
+
+    def __init__(self, case, surface, bed):
+        self.case, self.surface, self.d = case, surface, case.d
+        self.z0, self.dz = bed["bottom_m"] - case.d, PROFILE_SLICE_D * case.d
+        self.n = int(np.ceil((surface + PROFILE_ABOVE_D * case.d - self.z0) / self.dz))
+        self.area = bed["cell_m"][0] * bed["cell_m"][1]
+        self.bed = [b for b in O.bodies if b.mask == coupling.MASK_BED]
+        self.rows, self.profiles = [], []
+
+    def arrays(self):
+        """(z, radius, vx, vz, speed, mass) of the bed spheres."""
+        return np.array([(b.state.pos[2], b.shape.radius, b.state.vel[0], b.state.vel[2], b.state.vel.norm(),
+                          b.state.mass) for b in self.bed]).T
+
+    def sample(self, t_plus, ramp, keep_profile):
+        z, r, vx, vz, speed, mass = self.arrays()
+        us = self.case.u_star
+        top = z >= self.surface - measures.TOP_LAYER_DEPTH * self.d
+        layer2 = (z < self.surface - 2 * self.d) & (z >= self.surface - 4 * self.d)
+        row = (t_plus, measures.top_layer_mean(z, vx, self.surface, self.d) / us,
+               (vx[layer2].mean() if layer2.any() else np.nan) / us,
+               measures.top_layer_mean(z, vz, self.surface, self.d) / us, speed.max() / us,
+               0.5 * np.sum(mass * speed ** 2) / (mass.sum() * us ** 2), int(top.sum()), ramp)
+        self.rows.append(row)
+        if keep_profile:
+            self.profiles.append(concentration.slice_average(z, r, vx, self.z0, self.dz, self.n))
+        return row
+
+    def profile_table(self, hydro):
+        """Rows of PROFILES: now, and averaged over the kept samples (wall units)."""
+        z, r, vx, _, _, _ = self.arrays()
+        centres = concentration.slice_centres(self.z0, self.dz, self.n)
+        final = concentration.slice_average(z, r, vx, self.z0, self.dz, self.n)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)     # slices empty at every sample
+            mean = np.nanmean(np.array(self.profiles), axis=0) if self.profiles else final
+        phi = concentration.slice_profile(z, r, self.z0, self.dz, self.n, self.area)
+        u = profile.fluid_velocity(centres, hydro.surface, hydro.shear_rate, hydro.penetration)
+        lp, us = self.case.length, self.case.u_star
+        return [((c - self.surface) / lp, f / us, m / us, uu / us, p)
+                for c, f, m, uu, p in zip(centres, final, mean, u, phi)]
+
+
+def install(case, bed, surface, p_plus, iter_period, **options):
+    """Replace the bed's engines by the flow run's; returns the coupling parameters."""
+    hydro = hydro_params(case, bed, surface, p_plus, **options)
+    O.engines = scene.engines(coupling.runner(hydro, iter_period))
+    return hydro
