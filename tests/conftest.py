@@ -1,5 +1,39 @@
 import os
+import subprocess
 import sys
+import time
+from dataclasses import dataclass
+
+import pytest
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, REPO)
+
+from tests import sockets  # noqa: E402
+
+
+@dataclass
+class Study:
+    root: str          # the --results folder
+    output: str        # what run_all.sh printed
+    sockets: dict      # {(address, port): command} seen listening while it ran
+
+
+@pytest.fixture(scope="session")
+def smoke_study(tmp_path_factory):
+    """./run_all.sh --preset smoke into a temporary folder, its processes watched for sockets."""
+    root = str(tmp_path_factory.mktemp("results"))
+    log = os.path.join(root, "run_all.out")
+    seen = {}
+    with open(log, "w") as out:
+        proc = subprocess.Popen(["./run_all.sh", "--preset", "smoke", "--results", root], cwd=REPO,
+                                stdout=out, stderr=subprocess.STDOUT)
+        deadline = time.time() + 900
+        while proc.poll() is None and time.time() < deadline:
+            seen.update(sockets.listening(proc.pid))
+            time.sleep(0.05)
+        if proc.poll() is None:
+            proc.kill()
+    output = open(log).read()
+    assert proc.returncode == 0, output[-4000:]
+    return Study(root, output, seen)

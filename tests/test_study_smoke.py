@@ -1,14 +1,13 @@
 """The smoke preset end to end (./run_all.sh, headless), its bed, and a regression run."""
 import json
 import os
-import subprocess
 
 import numpy as np
 import pytest
 
 from analysis import results
 from engines import coupling, measures, units
-from tests.yade_env import REPO_ROOT
+from tests import yade_env  # noqa: F401  (YADE importable)
 from yade import O
 from yade_scripts import flow
 from yade_scripts.presets import bed_folder, run_folder
@@ -20,12 +19,8 @@ CASE = units.case(5)
 
 
 @pytest.fixture(scope="module")
-def smoke(tmp_path_factory):
-    root = str(tmp_path_factory.mktemp("results"))
-    proc = subprocess.run(["./run_all.sh", "--preset", "smoke", "--results", root], cwd=REPO_ROOT,
-                          capture_output=True, text=True, timeout=900)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    return root, proc.stdout
+def smoke(smoke_study):
+    return smoke_study.root, smoke_study.output
 
 
 def test_smoke_leaves_every_file(smoke):
