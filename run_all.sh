@@ -5,18 +5,20 @@
 #   ./run_all.sh --preset smoke|quick|study|paper [--jobs N]
 #   ./run_all.sh --figures-only       analysis of stored results only, no simulation
 #   ./run_all.sh --results DIR        keep beds, runs and analysis under DIR (default: results)
+#   ./run_all.sh --table FILE         run FILE's lines instead of the preset's own table
 # Safe to re-run: built beds and complete runs are skipped. Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")"
-preset=quick; jobs=2; figures_only=0; out=results
+preset=quick; jobs=2; figures_only=0; out=results; table=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --preset) preset=${2:?--preset needs a name}; shift 2 ;;
     --jobs) jobs=${2:?--jobs needs a number}; shift 2 ;;
     --figures-only) figures_only=1; shift ;;
     --results) out=${2:?--results needs a folder}; shift 2 ;;
-    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
-    *) echo "run_all.sh: unknown option '$1' (allowed: --preset smoke|quick|study|paper, --jobs N, --figures-only, --results DIR)" >&2; exit 2 ;;
+    --table) table=${2:?--table needs a file}; shift 2 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    *) echo "run_all.sh: unknown option '$1' (allowed: --preset smoke|quick|study|paper, --jobs N, --figures-only, --results DIR, --table FILE)" >&2; exit 2 ;;
   esac
 done
 case "$preset" in smoke|quick|study|paper) ;; *) echo "run_all.sh: preset '$preset' unknown (allowed: smoke, quick, study, paper)" >&2; exit 2 ;; esac
@@ -24,14 +26,17 @@ case "$preset" in smoke|quick|study|paper) ;; *) echo "run_all.sh: preset '$pres
 tools/install.sh
 PY=/usr/bin/python3
 export STUDY_RESULTS="$out"                 # read by yade_scripts/flow_run.py
+table=${table:-yade_scripts/$preset.table}
+study() { $PY -m yade_scripts.study "$1" --preset "$preset" --table "$table" --jobs "$jobs" --results "$out"; }
 status=0
 if [ "$figures_only" -eq 0 ]; then
-  $PY -m yade_scripts.study beds --preset "$preset" --jobs "$jobs" --results "$out"
+  study validate || exit 2                   # every line checked before any simulation
+  study beds
   mkdir -p "$out/$preset/logs"                # yade-batch hangs if the log folder is missing
   tools/yade-batch-local --job-threads=1 -j "$jobs" --executable tools/yade-job \
-    --log "$out/$preset/logs/@.log" "yade_scripts/$preset.table" yade_scripts/flow_run.py
-  $PY -m yade_scripts.study check --preset "$preset" --results "$out" || status=1
+    --log "$out/$preset/logs/@.log" "$table" yade_scripts/flow_run.py
+  study check || status=1
 fi
-$PY -m analysis.make_all --preset "$preset" --results "$out" || status=1
+$PY -m analysis.make_all --preset "$preset" --results "$out" --table "$table" || status=1
 echo "results: $out/$preset (figures, tables and report.md in $out/$preset/analysis)"
 exit $status

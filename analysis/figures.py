@@ -24,7 +24,7 @@ def steady_of(run):
 
 def fig3(runs, case=5):
     """Top-layer velocity against t+ for one case; dashed: falls below its initial value."""
-    fig, ax = plt.subplots(figsize=(4.2, 3.0))
+    fig, ax = plt.subplots(figsize=(4.2, 3.4))
     for k, run in enumerate(r for r in runs if r.case == case):
         s = steady_of(run)
         t, v = run.series["t_plus"], np.abs(run.series["vt_plus"])
@@ -34,39 +34,42 @@ def fig3(runs, case=5):
     ax.set_xlabel("$t_+$ (grey: flow ramp)")
     ax.set_ylabel(r"$|v_{t,+}|$, top-layer mean streamwise velocity")
     ax.set_title(f"Case {case}: top layer (dashed: below its initial value)", fontsize=8)
-    ax.legend(loc="lower right", ncol=1)
-    fig.tight_layout()
+    fig.legend(loc="lower center", ncol=3, fontsize=6, frameon=False)
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
     return fig
 
 
 def fig4(runs):
-    """Steady v_t+ against P+ for every case, with the power-law fit for P+ < 10."""
-    fig, ax = plt.subplots(figsize=(4.2, 3.2))
-    p_all, v_all = [], []
+    """Steady v_t+ against P+ for every case, with the power-law fit over resolved points, P+ < 10."""
+    fig, ax = plt.subplots(figsize=(4.2, 3.6))
+    p_fit, v_fit = [], []
     for case in sorted({r.case for r in runs}):
         mine = [r for r in runs if r.case == case]
         st = [steady_of(r) for r in mine]
-        p, v = np.array([r.p_plus for r in mine]), np.array([s.value for s in st])
-        err = np.array([s.spread for s in st])
-        pos = v > 0
-        ax.errorbar(p[pos], v[pos], yerr=np.minimum(err[pos], 0.999 * v[pos]), fmt=marker(case), ms=5,
-                    capsize=2, lw=0.8, label=f"Case {case} (d+ = {mine[0].meta['case']['d_plus']:.1f})")
-        p_all += list(p); v_all += list(v)
+        p = np.array([r.p_plus for r in mine])
+        v, err = np.array([s.value for s in st]), np.array([s.spread for s in st])
+        ok = np.array([s.resolved for s in st])
+        line = ax.errorbar(p[ok], v[ok], yerr=np.minimum(err[ok], 0.999 * v[ok]), fmt=marker(case), ms=5, capsize=2,
+                           lw=0.8, label=f"Case {case} (d+ = {mine[0].meta['case']['d_plus']:.1f})")
+        bound = np.array([abs(s.value) + 2 * s.stderr for s in st])
+        ax.plot(p[~ok], bound[~ok], marker(case), mfc="none", color=line[0].get_color(), ms=5)
+        p_fit += list(p[ok]); v_fit += list(v[ok])
+    ax.plot([], [], "o", mfc="none", color="0.3", label="no resolved motion: upper bound")
     grid = np.geomspace(0.15, 30, 100)
+    below = grid < reference.FIT_BELOW_P_PLUS
     try:
-        law = fit.power_law(p_all, v_all, below=reference.FIT_BELOW_P_PLUS)
-        ax.loglog(grid[grid < reference.FIT_BELOW_P_PLUS], law(grid[grid < reference.FIT_BELOW_P_PLUS]), "k-", lw=1,
+        law = fit.power_law(p_fit, v_fit, below=reference.FIT_BELOW_P_PLUS)
+        ax.loglog(grid[below], law(grid[below]), "k-", lw=1,
                   label=f"fit $P_+<10$: n = {law.n:.2f} [{law.n_interval[0]:.2f}, {law.n_interval[1]:.2f}],"
-                        f" C = {law.c:.2g} [{law.c_interval[0]:.2g}, {law.c_interval[1]:.2g}]")
+                        f" C = {law.c:.2g}")
     except ValueError as e:
-        ax.text(0.05, 0.9, str(e), transform=ax.transAxes, fontsize=6)
+        ax.plot([], [], " ", label=f"no fit: {e}")
     ax.loglog(grid, reference.C_IMPLIED * grid ** reference.EXPONENT, ":", color="0.4", lw=1,
               label=r"paper: $C P_+^3$, $v_{t,+}$ = 0.25 at $P_+$ = 3.6")
-    ax.set_xscale("log"); ax.set_yscale("log")
     ax.set_xlabel("$P_+$, penetration depth (wall units)")
     ax.set_ylabel(r"steady $v_{t,+}$ (bars: spread in the window)")
-    ax.legend(loc="upper left", fontsize=6)
-    fig.tight_layout()
+    fig.legend(loc="lower center", ncol=2, fontsize=6, frameon=False)
+    fig.tight_layout(rect=(0, 0.17, 1, 1))
     return fig
 
 

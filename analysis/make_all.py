@@ -1,10 +1,11 @@
 """Regenerate every figure, Table 1 and report.md of a preset from its stored results.
 
-    /usr/bin/python3 -m analysis.make_all --preset quick [--results results]
+    /usr/bin/python3 -m analysis.make_all --preset quick [--results results] [--table FILE]
 
 Writes results/<preset>/analysis/: fig3-fig6 (.png and .pdf), table1.csv, table1.md,
 report.md. Needs no YADE and runs nothing. Runs whose meta.json does not say complete are
-left out of everything, with a warning naming them.
+left out of everything, with a warning naming them; with --table, so are the table's runs
+that left no results at all.
 """
 import argparse
 import os
@@ -13,10 +14,12 @@ import sys
 import matplotlib.pyplot as plt
 
 from analysis import figures, report, results, runs as stored, table1
+from yade_scripts import tables
 
 
-def make_all(preset_dir, preset_name):
-    runs, skipped = stored.load(preset_dir)
+def make_all(preset_dir, preset_name, table=None):
+    expected = [r["description"] for r in tables.read(table)] if table else ()
+    runs, skipped = stored.load(preset_dir, expected)
     if not runs:
         print(f"error: no complete runs under {preset_dir}/runs", file=sys.stderr)
         return 1
@@ -41,8 +44,9 @@ def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--preset", default="quick")
     p.add_argument("--results", default="results")
+    p.add_argument("--table", help="the table whose runs are expected (missing ones are named)")
     a = p.parse_args(argv)
-    return make_all(os.path.join(a.results, a.preset), a.preset)
+    return make_all(os.path.join(a.results, a.preset), a.preset, a.table)
 
 
 if __name__ == "__main__":

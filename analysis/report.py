@@ -18,15 +18,23 @@ def claim_threshold(runs):
     return text, "agrees" if ok else "differs"
 
 
+EXPONENT_RESOLUTION = 1.0   # an exponent is determined when its 95 % interval is within +-1
+
+
 def claim_exponent(runs):
+    resolved = [(r.p_plus, s.value) for r in runs for s in [steady_of(r)] if s.resolved]
+    left_out = len(runs) - len(resolved)
     try:
-        law = fit.power_law([r.p_plus for r in runs], [steady_of(r).value for r in runs], reference.FIT_BELOW_P_PLUS)
+        law = fit.power_law([p for p, _ in resolved], [v for _, v in resolved], reference.FIT_BELOW_P_PLUS)
     except ValueError as e:
-        return str(e), "not testable", None
-    inside = law.n_interval[0] <= reference.EXPONENT <= law.n_interval[1]
+        return f"{e} ({left_out} runs without resolved motion left out)", "not testable"
+    half_width = (law.n_interval[1] - law.n_interval[0]) / 2
     text = (f"n = {law.n:.2f} (95 % CI {law.n_interval[0]:.2f} to {law.n_interval[1]:.2f}), C = {law.c:.3g}"
-            f" ({law.c_interval[0]:.3g} to {law.c_interval[1]:.3g}), {law.points} points")
-    return text, "agrees" if inside else "differs", law
+            f" ({law.c_interval[0]:.3g} to {law.c_interval[1]:.3g}), {law.points} points; {left_out} runs"
+            f" without resolved motion left out")
+    if half_width > EXPONENT_RESOLUTION:
+        return text, "undetermined: interval wider than +-1"
+    return text, "agrees" if law.n_interval[0] <= reference.EXPONENT <= law.n_interval[1] else "differs"
 
 
 def claim_vt_at_36(runs):
@@ -110,20 +118,20 @@ def fragility(runs):
 
 
 def per_run(runs):
-    lines = ["| case | P+ | steady v_t+ | stderr | spread | initial | trend | window t+ >= |", "|---|---|---|---|---|---|---|---|"]
+    lines = ["| case | P+ | steady v_t+ | stderr | spread | initial | trend | resolved | window t+ >= |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         s = steady_of(r)
         lines.append(f"| {r.case} | {r.p_plus:g} | {s.value:.3g} | {s.stderr:.2g} | {s.spread:.2g} | {s.initial:.2g} |"
-                     f" {s.trend} | {s.start:.1f} |")
+                     f" {s.trend} | {'yes' if s.resolved else 'no'} | {s.start:.1f} |")
     return "\n".join(lines)
 
 
 def report(preset_name, runs, skipped):
-    exponent = claim_exponent(runs)
     claims = [
         ("Fig. 3: Case 5 trend switches between P+ = 1.4 and 3.6", "falling for P+ <= 1.4, rising for P+ >= 3.6",
          *claim_threshold(runs), WHY["threshold"]),
-        ("Fig. 4: v_t+ = C P+^n for P+ < 10", "n ~ 3", exponent[0], exponent[1], WHY["exponent"]),
+        ("Fig. 4: v_t+ = C P+^n for P+ < 10", "n ~ 3", *claim_exponent(runs), WHY["exponent"]),
         ("v_t+ at Gyr & Schmid's P+ = 3.6", "~0.25 (C ~ 5e-3)", *claim_vt_at_36(runs), WHY["vt"]),
         ("Fig. 4: span of v_t+ over a case's P+ (decades)", "nearly 5", *claim_decades(runs), WHY["decades"]),
         ("Fig. 5: depth of the slope change in ln v", "~20 % of the bed", *claim_slope_change(runs), WHY["slope"]),
@@ -136,7 +144,7 @@ def report(preset_name, runs, skipped):
             f"{', '.join(skipped) if skipped else 'none'}.",
             f"YADE {meta.get('yade_version', '?')}, package commit {meta.get('git_commit', '?')}, "
             f"seeds {sorted({r.meta['params']['seed'] for r in runs})}, {meta.get('threads', '?')} thread(s).", "",
-            "Steady values: " + steady.__doc__.strip().split("\n\n")[0].replace("\n", " "), "",
+            f"Definitions: {steady.WINDOW_TEXT}.", "",
             "## The paper's claims against this reproduction", "",
             "| claim | paper | measured | verdict | what could explain a difference |", "|---|---|---|---|---|"]
     text += [f"| {c} | {p} | {m} | {v} | {w if not v.startswith('agrees') else ''} |" for c, p, m, v, w in claims]

@@ -27,11 +27,13 @@ class Run:
         return self.meta["bed_depth_plus"]
 
 
-def load(preset_dir, warn=sys.stderr):
-    """Complete runs under preset_dir/runs, sorted by (case, P+); warns about the rest."""
+def load(preset_dir, expected=(), warn=sys.stderr):
+    """Complete runs under preset_dir/runs, sorted by (case, P+); warns about the rest,
+    including the ``expected`` run names (e.g. a table's descriptions) that left no results."""
     runs, skipped = [], []
-    for folder in sorted(glob.glob(os.path.join(preset_dir, "runs", "*"))):
-        name = os.path.basename(folder)
+    found = {os.path.basename(f) for f in glob.glob(os.path.join(preset_dir, "runs", "*"))}
+    for name in sorted(found | set(expected)):
+        folder = os.path.join(preset_dir, "runs", name)
         meta_path = os.path.join(folder, "meta.json")
         meta = results.read_json(meta_path) if os.path.exists(meta_path) else {"status": "no meta.json"}
         if meta.get("status") != "complete":

@@ -118,3 +118,13 @@ def fluid_forces(vel, spin, d, u_fluid, vort, phi, fluid, gravity=(0.0, 0.0, -9.
     if lift:
         force += saffman_lift(rel, vort, d, fluid) + magnus_lift(rel, spin, vort, d, fluid)
     return force, viscous_torque(spin, vort, d, fluid)
+
+
+def drag_response_time(d, rho_grain, eps, fluid, law="difelice"):
+    """m / (3 pi mu d f): the e-folding time of a sphere's slip under Eq. 10 in Stokes flow.
+
+    An explicit refresh period h is stable for h < 2 tau; at eps = 0.36 (random close
+    packing) this is the shortest time the drag imposes on a bed."""
+    mass = rho_grain * np.pi * np.asarray(d, dtype=float) ** 3 / 6.0
+    f = drag_factor(eps, 0.0, d, fluid, law)
+    return mass / (3.0 * np.pi * fluid.mu * d * f)

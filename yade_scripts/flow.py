@@ -4,6 +4,7 @@ A flow run loads a settled bed, fixes its bottom row, switches on the prescribed
 with the fluid forces, and samples the top-layer velocity and slice profiles.
 """
 import os
+import shutil
 import warnings
 
 import numpy as np
@@ -67,12 +68,17 @@ class Recorder:
     """Samples the time series and the slice profiles of the bed spheres."""
 
     def __init__(self, case, surface, bed):
+        """``bed``: the bed.json record, or a run's meta.json (both carry bottom_m and cell_m)."""
         self.case, self.surface, self.d = case, surface, case.d
         self.z0, self.dz = bed["bottom_m"] - case.d, PROFILE_SLICE_D * case.d
         self.n = int(np.ceil((surface + PROFILE_ABOVE_D * case.d - self.z0) / self.dz))
         self.area = bed["cell_m"][0] * bed["cell_m"][1]
-        self.bed = [b for b in O.bodies if b.mask == coupling.MASK_BED]
         self.rows, self.profiles = [], []
+        self.rebind()
+
+    def rebind(self):
+        """Take the bed spheres of the scene now in O (after a load the bodies are new)."""
+        self.bed = [b for b in O.bodies if b.mask == coupling.MASK_BED]
 
     def arrays(self):
         """(z, radius, vx, vz, speed, mass) of the bed spheres."""
@@ -113,3 +119,49 @@ def install(case, bed, surface, p_plus, iter_period, **options):
     hydro = hydro_params(case, bed, surface, p_plus, **options)
     O.engines = scene.engines(coupling.runner(hydro, iter_period))
     return hydro
+
+
+CHECKPOINTS = "checkpoints"
+
+
+def latest_checkpoint(out):
+    """The newest complete checkpoint folder of a run (complete: renamed into place), or None."""
+    folder = os.path.join(out, CHECKPOINTS)
+    done = sorted(d for d in os.listdir(folder) if d.isdigit()) if os.path.isdir(folder) else []
+    return os.path.join(folder, done[-1]) if done else None
+
+
+def save_checkpoint(out, sample, recorder):
+    """Scene and recorder after ``sample`` samples, into checkpoints/<sample>; older ones go.
+
+    Written into a hidden folder and renamed, so a kill leaves either the old checkpoint or
+    the new one, never half of one."""
+    folder = os.path.join(out, CHECKPOINTS)
+    tmp = os.path.join(folder, f".tmp-{sample:08d}")
+    if os.path.isdir(tmp):
+        shutil.rmtree(tmp)
+    os.makedirs(tmp)
+    O.save(os.path.join(tmp, "state.yade.gz"))
+    np.savez(os.path.join(tmp, "recorder.npz"), rows=np.array(recorder.rows, dtype=float),
+             profiles=np.array(recorder.profiles, dtype=float).reshape(len(recorder.profiles), recorder.n))
+    os.rename(tmp, os.path.join(folder, f"{sample:08d}"))
+    for old in os.listdir(folder):
+        if old != f"{sample:08d}":
+            shutil.rmtree(os.path.join(folder, old), ignore_errors=True)
+
+
+def restore_checkpoint(path, recorder):
+    """O.load a checkpoint and put the recorder back as it was; returns its sample index."""
+    O.load(os.path.join(path, "state.yade.gz"))
+    data = np.load(os.path.join(path, "recorder.npz"))
+    recorder.rebind()
+    recorder.rows = [tuple(r) for r in data["rows"]]
+    recorder.profiles = list(data["profiles"])
+    return int(os.path.basename(path))
+
+
+def save_final_state(path):
+    """ids, positions, velocities and spins of every body, for comparison without YADE."""
+    a = np.array([(b.id, *b.state.pos, *b.state.vel, *b.state.angVel) for b in O.bodies])
+    np.savez(path + ".tmp.npz", ids=a[:, 0].astype(int), pos=a[:, 1:4], vel=a[:, 4:7], ang_vel=a[:, 7:10])
+    os.replace(path + ".tmp.npz", path)

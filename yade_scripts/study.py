@@ -1,11 +1,14 @@
-"""Orchestration of a preset's study, for run_all.sh: build missing beds, check the runs.
+"""Orchestration of a preset's study, for run_all.sh: check a table, build beds, check runs.
 
-    /usr/bin/python3 -m yade_scripts.study beds  --preset quick --jobs 2
-    /usr/bin/python3 -m yade_scripts.study check --preset quick
+    /usr/bin/python3 -m yade_scripts.study validate --preset quick [--table FILE]
+    /usr/bin/python3 -m yade_scripts.study beds     --preset quick --jobs 2
+    /usr/bin/python3 -m yade_scripts.study check    --preset quick
 
-``beds`` builds each (case, seed) bed the preset's table needs, once: a bed with a
-bed.json is reused. ``check`` prints each run's status from its meta.json and exits 1
-if any run is missing, failed or incomplete (yade-batch itself exits 0 when jobs fail).
+``validate`` checks every line of the table (yade_scripts/params.py) and exits 2 with a
+one-line message naming the first bad field. ``beds`` builds each (case, seed) bed the
+table needs, once: a bed with a bed.json is reused. ``check`` prints each run's status from
+its meta.json and exits 1 if any run is missing, failed or incomplete (yade-batch itself
+exits 0 when jobs fail). The table defaults to the preset's own.
 """
 import argparse
 import os
@@ -14,19 +17,27 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 
 from analysis import results
-from yade_scripts import tables
+from yade_scripts import params, tables
 from yade_scripts.presets import bed_folder, preset, run_folder
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PYTHON = "/usr/bin/python3"
 
 
-def table_rows(preset_name):
-    return tables.read(os.path.join(HERE, preset(preset_name).table))
+def table_path(preset_name, table=None):
+    return table or os.path.join(HERE, preset(preset_name).table)
 
 
-def build_beds(preset_name, jobs, root="results"):
-    needed = sorted({(r["case"], r["seed"]) for r in table_rows(preset_name)})
+def validate(path, preset_name):
+    for number, row in tables.read_lines(path).items():
+        values = params.check(row)
+        if values["preset"] != preset_name:
+            raise ValueError(f"preset: {values['preset']!r} on {path}:{number} is not the preset run ({preset_name!r})")
+    return 0
+
+
+def build_beds(path, preset_name, jobs, root="results"):
+    needed = sorted({(r["case"], r["seed"]) for r in tables.read(path)})
     todo = [(c, s) for c, s in needed if not os.path.exists(os.path.join(bed_folder(root, preset_name, c, s), "bed.json"))]
     print(f"beds: {len(needed)} needed, {len(needed) - len(todo)} already built, {len(todo)} to build", flush=True)
 
@@ -50,8 +61,8 @@ def run_status(root, preset_name, description):
     return results.read_json(path).get("status", "unknown") if os.path.exists(path) else "missing"
 
 
-def check(preset_name, root="results"):
-    rows = table_rows(preset_name)
+def check(path, preset_name, root="results"):
+    rows = tables.read(path)
     bad = []
     for r in rows:
         status = run_status(root, preset_name, r["description"])
@@ -64,20 +75,22 @@ def check(preset_name, root="results"):
 
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("command", choices=("beds", "check"))
+    p.add_argument("command", choices=("validate", "beds", "check"))
+    p.add_argument("--table", help="a table other than the preset's own")
     p.add_argument("--preset", default="quick")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--results", default="results")
     a = p.parse_args(argv)
     try:
-        preset(a.preset)
-    except ValueError as e:
+        path = table_path(a.preset, a.table)
+        if a.jobs < 1:
+            raise ValueError(f"jobs: {a.jobs} not allowed (allowed: 1 or more)")
+        if a.command == "validate":
+            return validate(path, a.preset)
+    except (ValueError, OSError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    if a.jobs < 1:
-        print(f"error: jobs: {a.jobs} must be >= 1", file=sys.stderr)
-        return 2
-    return build_beds(a.preset, a.jobs, a.results) if a.command == "beds" else check(a.preset, a.results)
+    return build_beds(path, a.preset, a.jobs, a.results) if a.command == "beds" else check(path, a.preset, a.results)
 
 
 if __name__ == "__main__":

@@ -42,11 +42,12 @@ def table_text(preset_name, seed=1):
     return "\n".join(lines) + "\n"
 
 
-def read(path):
-    """The table's data lines as dicts, values parsed as yade-batch does (strings quoted)."""
-    rows, header = [], None
+def read_lines(path):
+    """{editor line number: row dict} of a table's data lines, values parsed as yade-batch
+    does (numbers, or strings in quotes); ValueError names the line and column."""
+    rows, header = {}, None
     with open(path) as f:
-        for line in f:
+        for number, line in enumerate(f, start=1):
             words = line.split("#")[0].split()
             if not words:
                 continue
@@ -54,10 +55,31 @@ def read(path):
                 header = words
                 continue
             if len(words) != len(header):
-                raise ValueError(f"{path}: a line has {len(words)} values for {len(header)} columns")
-            row = {k: (v if k == "description" else ast.literal_eval(v)) for k, v in zip(header, words)}
-            rows.append(row)
+                raise ValueError(f"{path}:{number}: {len(words)} values for {len(header)} columns ({' '.join(header)})")
+            row = {}
+            for k, v in zip(header, words):
+                try:
+                    row[k] = v if k == "description" else ast.literal_eval(v)
+                except (ValueError, SyntaxError):
+                    raise ValueError(f"{k}: {v!r} on {path}:{number} is not a number or a quoted string") from None
+            rows[number] = row
     return rows
+
+
+def read(path):
+    """The table's data lines as dicts, in order."""
+    return list(read_lines(path).values())
+
+
+def row(table_line):
+    """The row of a 'TABLE:LINE' reference, as yade-batch passes it in YADE_BATCH."""
+    path, _, number = table_line.rpartition(":")
+    if not path or not number.isdigit():
+        raise ValueError(f"table line: {table_line!r} is not TABLE:LINE")
+    rows = read_lines(path)
+    if int(number) not in rows:
+        raise ValueError(f"table line: {path} has no data on line {number} (data lines: {', '.join(map(str, rows))})")
+    return rows[int(number)]
 
 
 def write_all():

@@ -1,0 +1,27 @@
+"""One job of a table fails: the others complete, the summary names it, the exit is non-zero."""
+import os
+import shutil
+import subprocess
+
+from analysis import results
+from tests.conftest import REPO
+from yade_scripts.presets import bed_folder, run_folder
+
+
+def test_one_failing_job_leaves_the_others_and_fails_the_study(smoke_study, tmp_path):
+    root = str(tmp_path / "results")
+    shutil.copytree(bed_folder(smoke_study.root, "smoke", 5, 1), bed_folder(root, "smoke", 5, 1))
+    broken = bed_folder(root, "smoke", 5, 2)                  # a bed whose scene file is damaged
+    shutil.copytree(bed_folder(smoke_study.root, "smoke", 5, 1), broken)
+    with open(os.path.join(broken, "bed.yade.gz"), "r+b") as f:
+        f.truncate(200)
+    table = tmp_path / "two.table"
+    table.write_text("description case P_plus preset seed duration_t_plus ramp_t_plus\n"
+                     "good 5 3.6 'smoke' 1 1.5 0.5\nbroken 5 3.6 'smoke' 2 1.5 0.5\n")
+    out = subprocess.run(["./run_all.sh", "--preset", "smoke", "--table", str(table), "--results", root],
+                         cwd=REPO, capture_output=True, text=True, timeout=600)
+    assert out.returncode != 0
+    assert results.read_json(os.path.join(run_folder(root, "smoke", "good"), "meta.json"))["status"] == "complete"
+    assert "runs: 1 of 2 complete; not complete: broken" in out.stdout
+    assert "left out of every figure, not complete: broken" in out.stderr
+    assert os.path.exists(os.path.join(root, "smoke", "analysis", "fig4.png"))

@@ -1,0 +1,110 @@
+"""Bad input: one line naming the field and what is allowed, a non-zero exit, results untouched."""
+import hashlib
+import os
+import shutil
+import subprocess
+
+import pytest
+
+from tests.conftest import REPO
+from yade_scripts import params
+from yade_scripts.presets import bed_folder, run_folder
+
+HEADER = "description case P_plus preset seed duration_t_plus ramp_t_plus"
+GOOD = "ok 5 3.6 'smoke' 1 1.5 0.5"
+PYTHON = "/usr/bin/python3"
+
+
+def tree_digest(root):
+    h = hashlib.sha256()
+    for folder, _, files in sorted(os.walk(root)):
+        for f in sorted(files):
+            path = os.path.join(folder, f)
+            h.update(path.encode() + open(path, "rb").read())
+    return h.hexdigest()
+
+
+@pytest.fixture
+def results_root(smoke_study, tmp_path):
+    """A results folder holding the smoke bed and one complete run, and a bed of the wrong case."""
+    root = str(tmp_path / "results")
+    shutil.copytree(bed_folder(smoke_study.root, "smoke", 5, 1), bed_folder(root, "smoke", 5, 1))
+    shutil.copytree(bed_folder(smoke_study.root, "smoke", 5, 1), bed_folder(root, "smoke", 4, 1))
+    shutil.copytree(run_folder(smoke_study.root, "smoke", "case5_P3.6_seed1"), run_folder(root, "smoke", "ok"))
+    return root
+
+
+BAD = [
+    ("unknown case", "x 7 3.6 'smoke' 1 1.5 0.5", "case: 7 not allowed (1 to 6)"),
+    ("P+ zero", "x 5 0 'smoke' 1 1.5 0.5", "P_plus: 0 not allowed (0 < P_plus <= 50)"),
+    ("P+ negative", "x 5 -1 'smoke' 1 1.5 0.5", "P_plus: -1 not allowed"),
+    ("P+ out of range", "x 5 80 'smoke' 1 1.5 0.5", "P_plus: 80 not allowed"),
+    ("non-numeric", "x 5 abc 'smoke' 1 1.5 0.5", "P_plus: 'abc'"),
+    ("unquoted string", "x 5 3.6 smoke 1 1.5 0.5", "preset: 'smoke'"),
+    ("missing value", "x 5 3.6 'smoke' 1 1.5", "6 values for 7 columns"),
+    ("unknown preset", "x 5 3.6 'huge' 1 1.5 0.5", "preset: 'huge' not allowed (smoke, quick, study, paper)"),
+    ("duration zero", "x 5 3.6 'smoke' 1 0 0.5", "duration_t_plus: 0 not allowed (0 < duration_t_plus"),
+    ("duration negative", "x 5 3.6 'smoke' 1 -3 0.5", "duration_t_plus: -3 not allowed"),
+]
+
+
+def run(table_text, root, tmp_path, extra_header=""):
+    table = tmp_path / "bad.table"
+    table.write_text(HEADER + extra_header + "\n" + table_text + "\n")
+    return subprocess.run([PYTHON, "yade_scripts/flow_run.py", f"{table}:2"], cwd=REPO, capture_output=True,
+                          text=True, env=dict(os.environ, STUDY_RESULTS=root), timeout=120)
+
+
+@pytest.mark.parametrize("what,line,message", BAD, ids=[b[0] for b in BAD])
+def test_bad_table_value(results_root, tmp_path, what, line, message):
+    before = tree_digest(results_root)
+    out = run(line, results_root, tmp_path)
+    assert out.returncode != 0
+    err = out.stderr.strip().splitlines()
+    assert len(err) == 1 and message in err[0], out.stderr
+    assert tree_digest(results_root) == before
+
+
+def test_refresh_period_beyond_the_drag_stability_limit(results_root, tmp_path):
+    limit = params.max_iter_period(5)
+    before = tree_digest(results_root)
+    out = run(f"x 5 3.6 'smoke' 1 1.5 0.5 {limit + 1}", results_root, tmp_path, " iter_period")
+    assert out.returncode != 0 and f"iter_period: {limit + 1} breaks" in out.stderr and f"1 to {limit}" in out.stderr
+    assert len(out.stderr.strip().splitlines()) == 1 and tree_digest(results_root) == before
+    assert run(f"x 5 3.6 'smoke' 1 1.5 0.5 {limit}", results_root, tmp_path, " iter_period").returncode == 0
+
+
+def test_missing_bed(results_root, tmp_path):
+    before = tree_digest(results_root)
+    out = run("x 5 3.6 'smoke' 9 1.5 0.5", results_root, tmp_path)
+    assert out.returncode != 0 and "bed:" in out.stderr and "missing" in out.stderr
+    assert tree_digest(results_root) == before
+
+
+def test_bed_of_another_case(results_root, tmp_path):
+    before = tree_digest(results_root)
+    out = run("x 4 3.6 'smoke' 1 1.5 0.5", results_root, tmp_path)
+    assert out.returncode != 0 and "belongs to case 5" in out.stderr
+    assert tree_digest(results_root) == before
+
+
+def test_unknown_column(results_root, tmp_path):
+    out = run("x 5 3.6 'smoke' 1 1.5 0.5 3", results_root, tmp_path, " speed")
+    assert out.returncode != 0 and "speed: not a parameter" in out.stderr
+
+
+def test_run_all_refuses_a_bad_table_before_any_simulation(results_root, tmp_path):
+    table = tmp_path / "bad.table"
+    table.write_text(HEADER + "\n" + GOOD + "\n" + "x 5 3.6 'smoke' 1 -3 0.5\n")
+    before = tree_digest(results_root)
+    out = subprocess.run(["./run_all.sh", "--preset", "smoke", "--table", str(table), "--results", results_root],
+                         cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 2 and "duration_t_plus: -3 not allowed" in out.stderr
+    assert tree_digest(results_root) == before
+
+
+@pytest.mark.parametrize("args,message", [(["--preset", "huge"], "preset 'huge' unknown"),
+                                          (["--jobs", "0"], "jobs '0'"), (["--frobnicate"], "unknown option")])
+def test_run_all_bad_options(args, message):
+    out = subprocess.run(["./run_all.sh"] + args, cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2 and message in out.stderr

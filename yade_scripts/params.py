@@ -1,0 +1,85 @@
+"""Every parameter of a flow run: default, unit, allowed values, checked before any simulation.
+
+yade_scripts/flow_run.py reads them with readParamsFromTable; a table line is checked here
+first, so a bad value stops the run with one line naming the field and what is allowed,
+before anything in results/ is touched. Pure Python: run_all.sh checks whole tables with it.
+"""
+import os
+from dataclasses import dataclass
+
+from engines import concentration, forces, measures, profile, units
+from yade_scripts.presets import PRESETS
+
+PHI_MAX = 0.64                 # random close packing: the densest bed the drag sees
+STABILITY_MARGIN = 0.5         # refresh period at most half the explicit limit 2 tau, i.e. h <= tau
+DT_PLUS = 2.0e-4               # collision step in t+ (yade_scripts/scene.py DT_PLUS)
+
+
+@dataclass(frozen=True)
+class Param:
+    default: object
+    meaning: str               # with unit
+    allowed: str               # shown in the error message
+    ok: object                 # value -> bool
+
+
+def _number(lo, hi, lo_open=False):
+    def ok(v):
+        return isinstance(v, (int, float)) and not isinstance(v, bool) and (v > lo if lo_open else v >= lo) and v <= hi
+    return ok
+
+
+def _integer(lo, hi):
+    return lambda v: isinstance(v, int) and not isinstance(v, bool) and lo <= v <= hi
+
+
+def _one_of(choices):
+    return lambda v: v in choices
+
+
+SPEC = {
+    "case": Param(5, "Table 1 case", "1 to 6", _integer(1, 6)),
+    "P_plus": Param(3.6, "penetration depth P+ = P u*/nu (u0+ = P+), wall units", "0 < P_plus <= 50", _number(0, 50, True)),
+    "preset": Param("quick", "domain and bed (yade_scripts/presets.py)", ", ".join(PRESETS), _one_of(PRESETS)),
+    "seed": Param(1, "bed seed: which bed of the case", "whole number 0 to 10^9", _integer(0, 10 ** 9)),
+    "duration_t_plus": Param(30.0, "flow time after the ramp starts, t+", "0 < duration_t_plus <= 10000", _number(0, 1e4, True)),
+    "iter_period": Param(50, "collision steps per fluid-force refresh (paper: 50)", "1 to the drag stability limit", _integer(1, 10 ** 6)),
+    "lift": Param(1, "Saffman + Magnus lift: 1 (paper) or 0", "0 or 1", _one_of((0, 1))),
+    "drag_law": Param("difelice", "drag law of Eq. 10", ", ".join(forces.DRAG_LAWS), _one_of(forces.DRAG_LAWS)),
+    "surface": Param("max", "bed surface definition", ", ".join(measures.SURFACE_METHODS), _one_of(measures.SURFACE_METHODS)),
+    "sampling": Param("point", "fluid fields at centres or slice values", ", ".join(concentration.SAMPLING), _one_of(concentration.SAMPLING)),
+    "ramp_shape": Param("cosine", "start-up ramp shape", ", ".join(profile.RAMP_SHAPES), _one_of(profile.RAMP_SHAPES)),
+    "ramp_t_plus": Param(20.0, "ramp duration, t+ (paper: 20)", "0 <= ramp_t_plus <= 1000", _number(0, 1000)),
+    "convention": Param("u_star", "how Table 1 is read (engines/units.py)", ", ".join(units.CONVENTIONS), _one_of(units.CONVENTIONS)),
+    "checkpoint_t_plus": Param(5.0, "checkpoint interval, t+", "0.1 <= checkpoint_t_plus <= 10000", _number(0.1, 1e4)),
+    "results_root": Param("results", "folder holding <preset>/beds and <preset>/runs", "a folder path", lambda v: isinstance(v, str) and v != ""),
+}
+
+
+def defaults():
+    d = {k: p.default for k, p in SPEC.items()}
+    d["results_root"] = os.environ.get("STUDY_RESULTS", d["results_root"])
+    return d
+
+
+def max_iter_period(case_number, convention="u_star"):
+    """Largest refresh period (steps) with h <= tau_drag in the densest bed (STABILITY_MARGIN of 2 tau)."""
+    c = units.case(case_number, convention)
+    tau = forces.drag_response_time(c.d, c.rho_grain, 1 - PHI_MAX, forces.Fluid(c.rho_fluid, c.rho_fluid * c.nu))
+    return int(STABILITY_MARGIN * 2 * tau / (DT_PLUS * c.time))
+
+
+def check(row):
+    """The full parameter set of a table row (defaults filled in); ValueError names the field."""
+    unknown = sorted(set(row) - set(SPEC) - {"description"})
+    if unknown:
+        raise ValueError(f"{unknown[0]}: not a parameter (allowed: {', '.join(SPEC)})")
+    values = dict(defaults(), **{k: v for k, v in row.items() if k != "description"})
+    for name, p in SPEC.items():
+        if not p.ok(values[name]):
+            raise ValueError(f"{name}: {values[name]!r} not allowed ({p.allowed})")
+    limit = max_iter_period(values["case"], values["convention"])
+    if values["iter_period"] > limit:
+        raise ValueError(f"iter_period: {values['iter_period']} breaks the drag's explicit-stability limit for case "
+                         f"{values['case']} (allowed: 1 to {limit}, i.e. refresh <= drag response time in a packed bed)")
+    return values
