@@ -21,7 +21,8 @@ from dataclasses import dataclass, asdict, field
 import numpy as np
 
 from . import yade_boot  # noqa: F401  (makes YADE importable, one thread by default)
-from yade import O, PyRunner, Vector3
+from yade import O, PyRunner
+from yade._utils import coordsAndDisplacements
 
 from . import concentration, forces, profile
 
@@ -75,6 +76,8 @@ class Coupling:
         free = [b for b in spheres if b.dynamic and not b.mask & 4]
         fixed = [b for b in spheres if not (b.dynamic and not b.mask & 4)]
         self.ids = [b.id for b in free]
+        self.index = np.array(self.ids, dtype=int)
+        self.all_ids_in_order = [b.id for b in O.bodies] == list(range(len(O.bodies)))
         self.states = [b.state for b in free]
         self.diameter = np.array([2.0 * b.shape.radius for b in free])
         self.lid = [b.state for b in spheres if b.mask & 4]
@@ -96,13 +99,21 @@ class Coupling:
         return self.probe is None or O.bodies[self.probe[0]].state == self.probe[1]
 
     def read_states(self):
-        """(z, vel, spin) of the free spheres as arrays: (N,), (N, 3), (N, 3)."""
-        rows = []
+        """(z, vel, spin) of the free spheres as arrays: (N,), (N, 3), (N, 3).
+
+        Heights come in one C++ call for every body; velocities and spins through one flat
+        list (indexing a Vector3 costs far less than iterating it or calling numpy on it)."""
+        if self.all_ids_in_order:
+            z = np.asarray(coordsAndDisplacements(2)[0])[self.index]
+        else:
+            z = np.array([s.pos[2] for s in self.states])
+        flat = []
+        extend = flat.extend
         for s in self.states:
-            p, v, w = s.pos, s.vel, s.angVel
-            rows.append((p[2], v[0], v[1], v[2], w[0], w[1], w[2]))
-        a = np.array(rows, dtype=float).reshape(-1, 7)
-        return a[:, 0], a[:, 1:4], a[:, 4:7]
+            v, w = s.vel, s.angVel
+            extend((v[0], v[1], v[2], w[0], w[1], w[2]))
+        a = np.array(flat, dtype=float).reshape(-1, 6)
+        return z, a[:, 0:3], a[:, 3:6]
 
     def fluid_at(self, z):
         """Ramped fluid velocity (N, 3) and vorticity (N, 3) at heights z."""
@@ -127,13 +138,14 @@ class Coupling:
     def refresh(self):
         force, torque = self.compute()
         f = O.forces
+        set_force, set_torque = f.setPermF, f.setPermT
         for i, fv, tv in zip(self.ids, force.tolist(), torque.tolist()):
-            f.setPermF(i, Vector3(fv[0], fv[1], fv[2]))
-            f.setPermT(i, Vector3(tv[0], tv[1], tv[2]))
+            set_force(i, fv)                # a list converts to Vector3 ~5x faster than Vector3(x, y, z)
+            set_torque(i, tv)
         if self.lid:
             u_lid, _ = self.fluid_at(self.lid_z)
             for s, u in zip(self.lid, u_lid[:, 0].tolist()):
-                s.vel = Vector3(u, 0.0, 0.0)
+                s.vel = (u, 0.0, 0.0)
 
 
 _current = None
