@@ -18,6 +18,14 @@ def marker(case):
     return MARKERS[TABLE1[case].symbol]
 
 
+def first_bed(runs):
+    """The runs on the lowest seed of each case: what Figs. 3, 5 and 6 show."""
+    low = {}
+    for r in runs:
+        low[r.case] = min(low.get(r.case, r.meta["params"]["seed"]), r.meta["params"]["seed"])
+    return [r for r in runs if r.meta["params"]["seed"] == low[r.case]]
+
+
 def steady_of(run):
     return steady.steady(run.series["t_plus"], run.series["vt_plus"], run.meta["params"]["ramp_t_plus"])
 
@@ -25,7 +33,7 @@ def steady_of(run):
 def fig3(runs, case=5):
     """Top-layer velocity against t+ for one case; dashed: falls below its initial value."""
     fig, ax = plt.subplots(figsize=(4.2, 3.4))
-    for k, run in enumerate(r for r in runs if r.case == case):
+    for k, run in enumerate(r for r in first_bed(runs) if r.case == case):
         s = steady_of(run)
         t, v = run.series["t_plus"], np.abs(run.series["vt_plus"])
         ax.semilogy(t, np.where(v > 0, v, np.nan), "-" if s.trend == "rising" else "--", lw=1,
@@ -39,21 +47,36 @@ def fig3(runs, case=5):
     return fig
 
 
+def by_point(runs, case):
+    """{P+: [steady of each bed's run]} of one case, in P+ order (several seeds: an ensemble)."""
+    points = {}
+    for r in runs:
+        if r.case == case:
+            points.setdefault(r.p_plus, []).append(steady_of(r))
+    return dict(sorted(points.items()))
+
+
 def fig4(runs):
-    """Steady v_t+ against P+ for every case, with the power-law fit over resolved points, P+ < 10."""
+    """Steady v_t+ against P+ per case: the mean over beds, bars = bed-to-bed spread (one bed:
+    the spread in the window); the power law is fitted to every bed's resolved run, P+ < 10,
+    so its interval includes the bed-to-bed scatter."""
     fig, ax = plt.subplots(figsize=(4.2, 3.6))
     p_fit, v_fit = [], []
     for case in sorted({r.case for r in runs}):
-        mine = [r for r in runs if r.case == case]
-        st = [steady_of(r) for r in mine]
-        p = np.array([r.p_plus for r in mine])
-        v, err = np.array([s.value for s in st]), np.array([s.spread for s in st])
-        ok = np.array([s.resolved for s in st])
+        points = by_point(runs, case)
+        p = np.array(list(points))
+        v = np.array([np.mean([s.value for s in st]) for st in points.values()])
+        err = np.array([np.std([s.value for s in st], ddof=1) if len(st) > 1 else st[0].spread for st in points.values()])
+        ok = np.array([all(s.resolved for s in st) for st in points.values()])
+        beds = max(len(st) for st in points.values())
+        d_plus = next(r for r in runs if r.case == case).meta["case"]["d_plus"]
         line = ax.errorbar(p[ok], v[ok], yerr=np.minimum(err[ok], 0.999 * v[ok]), fmt=marker(case), ms=5, capsize=2,
-                           lw=0.8, label=f"Case {case} (d+ = {mine[0].meta['case']['d_plus']:.1f})")
-        bound = np.array([abs(s.value) + 2 * s.stderr for s in st])
+                           lw=0.8, label=f"Case {case} (d+ = {d_plus:.1f}, {beds} bed{'s' if beds > 1 else ''})")
+        bound = np.array([max(abs(s.value) + 2 * s.stderr for s in st) for st in points.values()])
         ax.plot(p[~ok], bound[~ok], marker(case), mfc="none", color=line[0].get_color(), ms=5)
-        p_fit += list(p[ok]); v_fit += list(v[ok])
+        for pp, st in points.items():
+            p_fit += [pp] * sum(s.resolved for s in st)
+            v_fit += [s.value for s in st if s.resolved]
     ax.plot([], [], "o", mfc="none", color="0.3", label="no resolved motion: upper bound")
     grid = np.geomspace(0.15, 30, 100)
     below = grid < reference.FIT_BELOW_P_PLUS
@@ -67,14 +90,16 @@ def fig4(runs):
     ax.loglog(grid, reference.C_IMPLIED * grid ** reference.EXPONENT, ":", color="0.4", lw=1,
               label=r"paper: $C P_+^3$, $v_{t,+}$ = 0.25 at $P_+$ = 3.6")
     ax.set_xlabel("$P_+$, penetration depth (wall units)")
-    ax.set_ylabel(r"steady $v_{t,+}$ (bars: spread in the window)")
+    ax.set_ylabel(r"steady $v_{t,+}$ (bars: bed-to-bed spread)" if len(runs) > len(first_bed(runs))
+                  else r"steady $v_{t,+}$ (bars: spread in the window)")
     fig.legend(loc="lower center", ncol=2, fontsize=6, frameon=False)
     fig.tight_layout(rect=(0, 0.17, 1, 1))
     return fig
 
 
 def nearest(runs, case, p_plus):
-    mine = [r for r in runs if r.case == case]
+    """The first bed's run of a case with P+ closest to p_plus (in log), or None."""
+    mine = [r for r in first_bed(runs) if r.case == case]
     return min(mine, key=lambda r: abs(np.log(r.p_plus / p_plus))) if mine else None
 
 

@@ -2,13 +2,13 @@
 import numpy as np
 
 from analysis import fit, profiles, reference, steady
-from analysis.figures import nearest, steady_of
+from analysis.figures import by_point, first_bed, nearest, steady_of
 
 FACTOR_TWO = 2.0   # the paper calls results insensitive within a factor-two change
 
 
 def claim_threshold(runs):
-    mine = sorted((r for r in runs if r.case == 5), key=lambda r: r.p_plus)
+    mine = sorted((r for r in first_bed(runs) if r.case == 5), key=lambda r: r.p_plus)
     if not mine:
         return "no Case 5 runs", "not testable"
     trends = [(r.p_plus, steady_of(r).trend) for r in mine]
@@ -41,16 +41,19 @@ def claim_vt_at_36(runs):
     run = nearest(runs, 5, reference.GYR_SCHMID_P_PLUS)
     if run is None:
         return "no Case 5 run", "not testable"
-    s = steady_of(run)
-    ratio = s.value / reference.VT_AT_GYR_SCHMID
+    beds = by_point(runs, 5)[run.p_plus]
+    value = float(np.mean([s.value for s in beds]))
+    spread = (f"bed-to-bed spread {np.std([s.value for s in beds], ddof=1):.2g} over {len(beds)} beds" if len(beds) > 1
+              else f"stderr {beds[0].stderr:.2g}, one bed")
+    ratio = value / reference.VT_AT_GYR_SCHMID
     verdict = "agrees (within a factor 2)" if 1 / FACTOR_TWO <= ratio <= FACTOR_TWO else "differs"
-    return f"{s.value:.3g} +- {s.stderr:.2g} at P+ = {run.p_plus:g} ({ratio:.2g} x the paper's)", verdict
+    return f"{value:.3g} ({spread}) at P+ = {run.p_plus:g}, {ratio:.2g} x the paper's", verdict
 
 
 def claim_decades(runs):
     spans = []
     for case in sorted({r.case for r in runs}):
-        v = np.array([steady_of(r).value for r in runs if r.case == case])
+        v = np.array([np.mean([s.value for s in st]) for st in by_point(runs, case).values()])
         v = v[v > 0]
         if v.size >= 2:
             spans.append((case, np.log10(v.max() / v.min())))
@@ -118,12 +121,12 @@ def fragility(runs):
 
 
 def per_run(runs):
-    lines = ["| case | P+ | steady v_t+ | stderr | spread | initial | trend | resolved | window t+ >= |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| case | P+ | seed | steady v_t+ | stderr | spread | initial | trend | resolved | window t+ >= |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         s = steady_of(r)
-        lines.append(f"| {r.case} | {r.p_plus:g} | {s.value:.3g} | {s.stderr:.2g} | {s.spread:.2g} | {s.initial:.2g} |"
-                     f" {s.trend} | {'yes' if s.resolved else 'no'} | {s.start:.1f} |")
+        lines.append(f"| {r.case} | {r.p_plus:g} | {r.meta['params']['seed']} | {s.value:.3g} | {s.stderr:.2g} |"
+                     f" {s.spread:.2g} | {s.initial:.2g} | {s.trend} | {'yes' if s.resolved else 'no'} | {s.start:.1f} |")
     return "\n".join(lines)
 
 

@@ -1,16 +1,20 @@
 """Benchmark: what the fluid coupling costs on top of the bare DEM step, side by side.
 
 On a settled bed (the quick preset's Case 5 bed, tiled periodically to the size wanted:
-contacts are re-detected, the state is otherwise the settled one), in one process and for
-the same number of steps, it times (a) the bare DEM, (b) the DEM with this package's coupling
-refreshing every 50 steps, (c) the DEM with YADE's C++ HydroForceEngine applying the same
-prescribed profile every step (its drag law, lift off, our concentrations). Each variant
-starts from the same state; each is repeated and the median ms/step kept. Then a scaling
-run (bare and coupled) at about 1k, 4k and 16k spheres. Writes results/bench/coupling.json.
+contacts are re-detected, the state is otherwise the settled one) under the P+ = 3.6 flow,
+in one process and for the same number of steps, it times (a) the bare DEM: the same bed
+with the fluid forces of one refresh frozen (so it moves as the coupled bed does, and the
+difference is the refresh alone), (b) the DEM with this package's coupling refreshing every
+50 steps, (c) the DEM with YADE's C++ HydroForceEngine applying the same prescribed profile
+every step (its drag law, lift off, our concentrations). Each variant starts from the same
+state; the variants are interleaved, repeated, and the median ms/step kept. YADE's own
+per-engine timer gives the coupling's time directly as a second, drift-free measure. Then a
+scaling run (bare and coupled) at about 1k, 4k and 16k spheres. Writes
+results/bench/coupling.json.
 
     /usr/bin/python3 bench/coupling.py [--steps 2000] [--repeats 3] [--no-scaling]
 
-Builds the quick bed first if it is missing (about 3 minutes). Takes about 4 minutes.
+Builds the quick bed first if it is missing (about 3 minutes). Takes about 6 minutes.
 """
 import argparse
 import os
@@ -62,7 +66,7 @@ def prepare(bed_dir, tiles, variant):
     hydro = flow.hydro_params(CASE, bed, surface, P_PLUS, ramp_t_plus=0.0, lift=variant == "coupled",
                               drag_law="difelice" if variant == "coupled" else "hfe")
     if variant == "bare":
-        O.engines = scene.engines(None)
+        O.engines = scene.engines(coupling.runner(hydro, 10 ** 9))      # one refresh, then frozen
     elif variant == "coupled":
         O.engines = scene.engines(coupling.runner(hydro, ITER_PERIOD))
     else:
@@ -121,7 +125,7 @@ def machine():
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--steps", type=int, default=2000)
-    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--repeats", type=int, default=5)
     p.add_argument("--no-scaling", action="store_true")
     a = p.parse_args(argv)
     bed_dir = bed_folder("results", "quick", 5, 1)
@@ -139,7 +143,9 @@ def main(argv):
     med = {v: statistics.median(t) for v, t in times.items()}
     out = dict(bare_ms_per_step=med["bare"], coupled_ms_per_step=med["coupled"], hfe_ms_per_step=med["hfe"],
                overhead=(med["coupled"] - med["bare"]) / med["bare"], hfe_overhead=(med["hfe"] - med["bare"]) / med["bare"],
-               coupling_engine_ms_per_step=statistics.median(engine_ms), n_spheres=n, iter_period=ITER_PERIOD,
+               coupling_engine_ms_per_step=statistics.median(engine_ms),
+               engine_overhead=statistics.median(engine_ms) / (med["coupled"] - statistics.median(engine_ms)),
+               n_spheres=n, iter_period=ITER_PERIOD,
                steps=a.steps, repeats=a.repeats, all_ms_per_step=times, machine=machine(),
                git_commit=results.git_commit())
     if not a.no_scaling:

@@ -34,7 +34,7 @@ def slice_volumes(z, radius, z0, dz, n, weights=None):
         lower = z0 + cell * dz - z
         part = cap_volume(radius, lower, lower + dz)
         ok = (cell >= 0) & (cell < n) & (part > 0.0)
-        np.add.at(volume, cell[ok], part[ok] * weights[ok])
+        volume += np.bincount(cell[ok], weights=part[ok] * weights[ok], minlength=n)
     return volume
 
 

@@ -85,6 +85,7 @@ class Coupling:
         self.phi_fixed = self._slices([b.state.pos[2] for b in fixed], [b.shape.radius for b in fixed])
         self.probe = (self.ids[0], self.states[0]) if self.ids else None
         self.phi = self.phi_fixed
+        self.lid_factor = None                  # ramp factor the lid velocities were last set for
 
     def _slices(self, z, radius):
         p = self.params
@@ -115,10 +116,14 @@ class Coupling:
         a = np.array(flat, dtype=float).reshape(-1, 6)
         return z, a[:, 0:3], a[:, 3:6]
 
+    def ramp_factor(self):
+        p = self.params
+        return float(profile.ramp((O.time - p.flow_start) / p.time_unit, p.ramp_t_plus, p.ramp_shape))
+
     def fluid_at(self, z):
         """Ramped fluid velocity (N, 3) and vorticity (N, 3) at heights z."""
         p = self.params
-        factor = float(profile.ramp((O.time - p.flow_start) / p.time_unit, p.ramp_t_plus, p.ramp_shape))
+        factor = self.ramp_factor()
         if p.sampling == "slice":
             z = concentration.centre_of_slice(z, p.slice_z0, p.slice_dz)
         u = np.zeros((len(z), 3))
@@ -139,13 +144,15 @@ class Coupling:
         force, torque = self.compute()
         f = O.forces
         set_force, set_torque = f.setPermF, f.setPermT
-        for i, fv, tv in zip(self.ids, force.tolist(), torque.tolist()):
-            set_force(i, fv)                # a list converts to Vector3 ~5x faster than Vector3(x, y, z)
-            set_torque(i, tv)
-        if self.lid:
+        for i, ft in zip(self.ids, np.hstack((force, torque)).tolist()):
+            set_force(i, ft[:3])            # a list converts to Vector3 ~5x faster than Vector3(x, y, z)
+            set_torque(i, ft[3:])
+        factor = self.ramp_factor()
+        if self.lid and factor != self.lid_factor:     # constant once the ramp is over
             u_lid, _ = self.fluid_at(self.lid_z)
             for s, u in zip(self.lid, u_lid[:, 0].tolist()):
                 s.vel = (u, 0.0, 0.0)
+            self.lid_factor = factor
 
 
 _current = None

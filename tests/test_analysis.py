@@ -98,3 +98,24 @@ def test_make_all_writes_every_figure_table_and_report(tmp_path):
 
 def test_make_all_without_runs_fails(tmp_path):
     assert make_all.make_all(str(tmp_path / "none"), "none") == 1
+
+
+def test_ensemble_fit_includes_bed_to_bed_scatter(tmp_path):
+    # given three beds per P+ whose steady values scatter by a factor exp(+-0.3) around 5e-3 P^3
+    root = str(tmp_path)
+    factors = {1: np.exp(-0.3), 2: 1.0, 3: np.exp(0.3)}
+    for bed, f in factors.items():
+        for p in (0.71, 1.4, 3.6, 7.1):
+            synthetic.write_run(root, "e", 5, p, f * 5e-3 * p ** 3, seed=int(10 * p) + bed, bed_seed=bed)
+    runs, _ = stored.load(os.path.join(root, "e"))
+    from analysis import figures, report
+    points = figures.by_point(runs, 5)
+    assert [len(v) for v in points.values()] == [3, 3, 3, 3]
+    text, verdict = report.claim_exponent(runs)
+    assert "12 points" in text and verdict == "agrees"
+    single = [r for r in runs if r.meta["params"]["seed"] == 2]
+    wide = fit.power_law([r.p_plus for r in runs], [figures.steady_of(r).value for r in runs])
+    narrow = fit.power_law([r.p_plus for r in single], [figures.steady_of(r).value for r in single])
+    assert wide.n_interval[1] - wide.n_interval[0] > 5 * (narrow.n_interval[1] - narrow.n_interval[0])
+    assert "bed-to-bed spread" in report.claim_vt_at_36(runs)[0]
+    assert len(figures.first_bed(runs)) == 4

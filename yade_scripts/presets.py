@@ -35,6 +35,11 @@ PRESETS = {p.name: p for p in (
     Preset("quick", "d", 10.0, 6.0, 6.0, 30.0, "quick.table"),
     Preset("study", "d", 12.0, 8.0, 8.0, 60.0, "study.table"),
     Preset("paper", "wall", 400.0, 100.0, 32.0, 100.0, "paper.table"),
+    # the sensitivity study (issue 7): the quick cell (its own folder, the same bed for the same seed),
+    # twice as long and wide, or with a bed twice as deep
+    Preset("sens", "d", 10.0, 6.0, 6.0, 30.0, "sensitivity.table"),
+    Preset("wide", "d", 20.0, 12.0, 6.0, 30.0, "sensitivity.table"),
+    Preset("deep", "d", 10.0, 6.0, 12.0, 30.0, "sensitivity.table"),
 )}
 
 

@@ -6,7 +6,7 @@
 
 ``validate`` checks every line of the table (yade_scripts/params.py) and exits 2 with a
 one-line message naming the first bad field. ``beds`` builds each (case, seed) bed the
-table needs, once: a bed with a bed.json is reused. ``check`` prints each run's status from
+table needs (each line's own preset), once: a bed with a bed.json is reused. ``check`` prints each run's status from
 its meta.json and exits 1 if any run is missing, failed or incomplete (yade-batch itself
 exits 0 when jobs fail). The table defaults to the preset's own.
 """
@@ -28,27 +28,30 @@ def table_path(preset_name, table=None):
     return table or os.path.join(HERE, preset(preset_name).table)
 
 
-def validate(path, preset_name):
-    for number, row in tables.read_lines(path).items():
-        values = params.check(row)
-        if values["preset"] != preset_name:
-            raise ValueError(f"preset: {values['preset']!r} on {path}:{number} is not the preset run ({preset_name!r})")
+def validate(path):
+    for row in tables.read(path):
+        params.check(row)
     return 0
 
 
-def build_beds(path, preset_name, jobs, root="results"):
-    needed = sorted({(r["case"], r["seed"]) for r in tables.read(path)})
-    todo = [(c, s) for c, s in needed if not os.path.exists(os.path.join(bed_folder(root, preset_name, c, s), "bed.json"))]
+def row_preset(row):
+    return row.get("preset", params.SPEC["preset"].default)
+
+
+def build_beds(path, jobs, root="results"):
+    needed = sorted({(row_preset(r), r.get("case", 5), r.get("seed", 1)) for r in tables.read(path)})
+    todo = [b for b in needed if not os.path.exists(os.path.join(bed_folder(root, *b), "bed.json"))]
     print(f"beds: {len(needed)} needed, {len(needed) - len(todo)} already built, {len(todo)} to build", flush=True)
 
-    def build(cs):
-        folder = bed_folder(root, preset_name, *cs)
+    def build(bed):
+        folder = bed_folder(root, *bed)
         os.makedirs(folder, exist_ok=True)
-        cmd = [PYTHON, os.path.join(HERE, "build_bed.py"), "--case", str(cs[0]), "--preset", preset_name,
-               "--seed", str(cs[1]), "--out", folder]
+        cmd = [PYTHON, os.path.join(HERE, "build_bed.py"), "--preset", bed[0], "--case", str(bed[1]),
+               "--seed", str(bed[2]), "--out", folder]
         with open(os.path.join(folder, "build.log"), "w") as log:
             code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
-        print(f"bed case {cs[0]} seed {cs[1]}: {'built' if code == 0 else 'FAILED'} (log {folder}/build.log)", flush=True)
+        print(f"bed {bed[0]} case {bed[1]} seed {bed[2]}: {'built' if code == 0 else 'FAILED'} (log {folder}/build.log)",
+              flush=True)
         return code
 
     with ThreadPoolExecutor(max(1, jobs)) as pool:
@@ -61,11 +64,11 @@ def run_status(root, preset_name, description):
     return results.read_json(path).get("status", "unknown") if os.path.exists(path) else "missing"
 
 
-def check(path, preset_name, root="results"):
+def check(path, root="results"):
     rows = tables.read(path)
     bad = []
     for r in rows:
-        status = run_status(root, preset_name, r["description"])
+        status = run_status(root, row_preset(r), r["description"])
         if status != "complete":
             bad.append(r["description"])
         print(f"  {r['description']:28s} {status}")
@@ -86,11 +89,11 @@ def main(argv):
         if a.jobs < 1:
             raise ValueError(f"jobs: {a.jobs} not allowed (allowed: 1 or more)")
         if a.command == "validate":
-            return validate(path, a.preset)
+            return validate(path)
     except (ValueError, OSError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    return build_beds(path, a.preset, a.jobs, a.results) if a.command == "beds" else check(path, a.preset, a.results)
+    return build_beds(path, a.jobs, a.results) if a.command == "beds" else check(path, a.results)
 
 
 if __name__ == "__main__":
