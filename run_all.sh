@@ -2,7 +2,7 @@
 # The whole study end to end: install what is missing, build each bed once, run the
 # preset's flow runs with yade-batch, then regenerate figures, tables and the report.
 #   ./run_all.sh                      quick preset (Case 5, six P+; about 10 minutes here)
-#   ./run_all.sh --preset smoke|quick|study|paper [--jobs N]
+#   ./run_all.sh --preset smoke|quick|study|paper|sens|wide|deep [--jobs N]
 #   ./run_all.sh --figures-only       analysis of stored results only, no simulation
 #   ./run_all.sh --results DIR        keep beds, runs and analysis under DIR (default: results)
 #   ./run_all.sh --table FILE         run FILE's lines instead of the preset's own table
@@ -18,10 +18,9 @@ while [ $# -gt 0 ]; do
     --results) out=${2:?--results needs a folder}; shift 2 ;;
     --table) table=${2:?--table needs a file}; shift 2 ;;
     -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
-    *) echo "run_all.sh: unknown option '$1' (allowed: --preset smoke|quick|study|paper, --jobs N, --figures-only, --results DIR, --table FILE)" >&2; exit 2 ;;
+    *) echo "run_all.sh: unknown option '$1' (allowed: --preset NAME, --jobs N, --figures-only, --results DIR, --table FILE)" >&2; exit 2 ;;
   esac
 done
-case "$preset" in smoke|quick|study|paper) ;; *) echo "run_all.sh: preset '$preset' unknown (allowed: smoke, quick, study, paper)" >&2; exit 2 ;; esac
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "run_all.sh: jobs '$jobs' must be a whole number >= 1" >&2; exit 2; }
 tools/install.sh
 PY=/usr/bin/python3
@@ -29,8 +28,8 @@ export STUDY_RESULTS="$out"                 # read by yade_scripts/flow_run.py
 table=${table:-yade_scripts/$preset.table}
 study() { $PY -m yade_scripts.study "$1" --preset "$preset" --table "$table" --jobs "$jobs" --results "$out"; }
 status=0
+study validate || exit 2                     # the preset, and every table line, before any simulation
 if [ "$figures_only" -eq 0 ]; then
-  study validate || exit 2                   # every line checked before any simulation
   study beds
   mkdir -p "$out/$preset/logs"                # yade-batch hangs if the log folder is missing
   tools/yade-batch-local --job-threads=1 -j "$jobs" --executable tools/yade-job \

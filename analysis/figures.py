@@ -1,17 +1,11 @@
 """The paper's Figs. 3-6 from stored runs, one function per figure (Agg backend)."""
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from analysis import fit, profiles, reference, steady  # noqa: E402
-from engines.units import TABLE1  # noqa: E402
+from analysis.style import plt
+from analysis import fit, profiles, reference, steady
+from engines.units import TABLE1
 
 MARKERS = {"+": "+", "x": "x", "*": "*", "o": "o", "^": "^", "s": "s"}   # Table 1 symbols
-STYLE = {"font.size": 8, "axes.labelsize": 9, "legend.fontsize": 7, "figure.dpi": 150,
-         "savefig.dpi": 300, "axes.grid": True, "grid.alpha": 0.3, "font.family": "serif"}
-plt.rcParams.update(STYLE)
 
 
 def marker(case):

@@ -11,9 +11,7 @@ import argparse
 import os
 import sys
 
-import matplotlib.pyplot as plt
-
-from analysis import figures, report, results, runs as stored, table1
+from analysis import figures, report, results, runs as stored, style, table1
 from yade_scripts import tables
 
 
@@ -26,12 +24,7 @@ def make_all(preset_dir, preset_name, table=None):
     out = os.path.join(preset_dir, "analysis")
     os.makedirs(out, exist_ok=True)
     for name, make in figures.FIGURES.items():
-        fig = make(runs)
-        for ext in ("png", "pdf"):
-            tmp = os.path.join(out, f".tmp-{name}.{ext}")
-            fig.savefig(tmp, format=ext)
-            os.replace(tmp, os.path.join(out, f"{name}.{ext}"))
-        plt.close(fig)
+        style.save(make(runs), out, name)
     table = table1.rows(runs)
     results.atomic_write(os.path.join(out, "table1.csv"), table1.csv_text(table))
     results.atomic_write(os.path.join(out, "table1.md"), table1.markdown(table))

@@ -27,20 +27,27 @@ class Run:
         return self.meta["bed_depth_plus"]
 
 
+def load_run(folder):
+    """(Run, None) for a complete run folder, else (None, its status)."""
+    meta_path = os.path.join(folder, "meta.json")
+    meta = results.read_json(meta_path) if os.path.exists(meta_path) else {"status": "no results"}
+    if meta.get("status") != "complete":
+        return None, meta.get("status", "unknown")
+    return Run(os.path.basename(folder), meta, results.read_csv(os.path.join(folder, "timeseries.csv")),
+               results.read_csv(os.path.join(folder, "profiles.csv"))), "complete"
+
+
 def load(preset_dir, expected=(), warn=sys.stderr):
     """Complete runs under preset_dir/runs, sorted by (case, P+); warns about the rest,
     including the ``expected`` run names (e.g. a table's descriptions) that left no results."""
     runs, skipped = [], []
     found = {os.path.basename(f) for f in glob.glob(os.path.join(preset_dir, "runs", "*"))}
     for name in sorted(found | set(expected)):
-        folder = os.path.join(preset_dir, "runs", name)
-        meta_path = os.path.join(folder, "meta.json")
-        meta = results.read_json(meta_path) if os.path.exists(meta_path) else {"status": "no meta.json"}
-        if meta.get("status") != "complete":
-            skipped.append(f"{name} ({meta.get('status', 'unknown')})")
-            continue
-        runs.append(Run(name, meta, results.read_csv(os.path.join(folder, "timeseries.csv")),
-                        results.read_csv(os.path.join(folder, "profiles.csv"))))
+        run, status = load_run(os.path.join(preset_dir, "runs", name))
+        if run is None:
+            skipped.append(f"{name} ({status})")
+        else:
+            runs.append(run)
     if skipped and warn is not None:
         print(f"warning: left out of every figure, not complete: {', '.join(skipped)}", file=warn)
     return sorted(runs, key=lambda r: (r.case, r.p_plus)), skipped

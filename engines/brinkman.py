@@ -46,7 +46,8 @@ def solve(z_phi, phi, d, shear_rate, z_bottom, z_top, law="drag", points=2001):
         return [y[1], np.interp(z, nodes, inv_b) * y[0]]
 
     z_out = np.linspace(z_bottom, z_top, points) if np.isscalar(points) else np.unique(np.append(points, z_top))
-    sol = solve_ivp(rhs, (z_bottom, z_top), [0.0, 1.0], method="DOP853", t_eval=z_out, rtol=1e-12, atol=1e-300)
+    sol = solve_ivp(rhs, (z_bottom, z_top), [0.0, 1.0], method="DOP853", t_eval=z_out, rtol=1e-12,
+                    atol=1e-14 * (z_top - z_bottom))
     if not sol.success:
         raise RuntimeError(f"brinkman: integration failed: {sol.message}")
     scale = shear_rate / sol.y[1, -1]

@@ -103,7 +103,7 @@ def test_run_all_refuses_a_bad_table_before_any_simulation(results_root, tmp_pat
     assert tree_digest(results_root) == before
 
 
-@pytest.mark.parametrize("args,message", [(["--preset", "huge"], "preset 'huge' unknown"),
+@pytest.mark.parametrize("args,message", [(["--preset", "huge"], "preset: 'huge' is not a preset"),
                                           (["--jobs", "0"], "jobs '0'"), (["--frobnicate"], "unknown option")])
 def test_run_all_bad_options(args, message):
     out = subprocess.run(["./run_all.sh"] + args, cwd=REPO, capture_output=True, text=True, timeout=60)

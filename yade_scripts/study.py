@@ -25,7 +25,8 @@ PYTHON = "/usr/bin/python3"
 
 
 def table_path(preset_name, table=None):
-    return table or os.path.join(HERE, preset(preset_name).table)
+    pre = preset(preset_name)                  # refuses an unknown preset, naming the allowed ones
+    return table or os.path.join(HERE, pre.table)
 
 
 def validate(path):

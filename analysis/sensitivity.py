@@ -1,0 +1,93 @@
+"""Sensitivity of the steady top-layer velocity (issue 7): each variant against its base run.
+
+    /usr/bin/python3 -m analysis.sensitivity [--table yade_scripts/sensitivity.table] [--results results]
+
+Each line of the table is the quick run of its P+ (Case 5, seed 1) with one thing changed
+(lift off, refresh period 25 or 100 steps, the mean-top surface, HydroForceEngine's drag
+law, the cell twice as long and wide, the bed twice as deep). The base is the quick
+preset's run of the same P+ and bed. Writes results/sensitivity/sensitivity.md and
+fig_sensitivity.png|pdf. The paper says a factor-two change of its numerical parameters
+changes little; "within 2x" tests that claim for each variant.
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+from analysis.style import plt, save
+from analysis import figures, results, runs as stored
+from yade_scripts import tables
+from yade_scripts.presets import run_folder
+
+FACTOR_TWO = 2.0
+
+
+def variant(description):
+    return description.split("_")[1]          # sens_<variant>_case5_P<p>_seed1
+
+
+def rows(table, root):
+    out, missing = [], []
+    for r in tables.read(table):
+        p = r["P_plus"]
+        run, status = stored.load_run(run_folder(root, r["preset"], r["description"]))
+        base, base_status = stored.load_run(run_folder(root, "quick", f"case{r['case']}_P{p:g}_seed{r['seed']}"))
+        if run is None or base is None:
+            missing.append(f"{r['description']} ({status if run is None else 'base ' + base_status})")
+            continue
+        s, b = figures.steady_of(run), figures.steady_of(base)
+        out.append(dict(variant=variant(r["description"]), p_plus=p, value=s.value, stderr=s.stderr, base=b.value,
+                        base_stderr=b.stderr, ratio=s.value / b.value if b.value > 0 else float("nan"),
+                        resolved=s.resolved and b.resolved, wall_s=run.meta["wall_time_s"]))
+    return out, missing
+
+
+def markdown(out, missing):
+    lines = ["| variant | P+ | steady v_t+ | base (quick) | ratio | within 2x | wall time (s) |", "|---|---|---|---|---|---|---|"]
+    for r in out:
+        within = "yes" if 1 / FACTOR_TWO <= r["ratio"] <= FACTOR_TWO else "no"
+        lines.append(f"| {r['variant']} | {r['p_plus']:g} | {r['value']:.3g} +- {r['stderr']:.2g} | {r['base']:.3g} +- "
+                     f"{r['base_stderr']:.2g} | {r['ratio']:.3g} | {within if r['resolved'] else within + ' (not resolved)'} |"
+                     f" {r['wall_s']:.0f} |")
+    if missing:
+        lines += ["", f"Not available (left out): {', '.join(missing)}."]
+    return "\n".join(lines) + "\n"
+
+
+def figure(out):
+    fig, ax = plt.subplots(figsize=(4.8, 3.0))
+    names = list(dict.fromkeys(r["variant"] for r in out))
+    for k, p in enumerate(sorted({r["p_plus"] for r in out})):
+        mine = [r for r in out if r["p_plus"] == p]
+        ax.semilogy([names.index(r["variant"]) + 0.12 * (k - 1) for r in mine], [r["ratio"] for r in mine], "o^s"[k % 3],
+                    ls="none", label=f"$P_+$ = {p:g}")
+    ax.axhspan(1 / FACTOR_TWO, FACTOR_TWO, color="0.9", zorder=0, lw=0)
+    ax.axhline(1, color="0.5", lw=0.6)
+    ax.set_xticks(range(len(names)), names, rotation=30)
+    ax.set_ylabel(r"steady $v_{t,+}$ / quick run's")
+    ax.set_title("Case 5 sensitivity (grey: within a factor 2)", fontsize=8)
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    return fig
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--table", default=os.path.join(os.path.dirname(tables.__file__), "sensitivity.table"))
+    p.add_argument("--results", default="results")
+    a = p.parse_args(argv)
+    out, missing = rows(a.table, a.results)
+    if not out:
+        print(f"error: no sensitivity run with its base under {a.results}: {', '.join(missing)}", file=sys.stderr)
+        return 1
+    folder = os.path.join(a.results, "sensitivity")
+    os.makedirs(folder, exist_ok=True)
+    results.atomic_write(os.path.join(folder, "sensitivity.md"), markdown(out, missing))
+    save(figure(out), folder, "fig_sensitivity")
+    print(f"sensitivity: {len(out)} runs -> {folder}" + (f"; missing: {len(missing)}" if missing else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,21 @@
+"""The figure style every analysis figure uses (Agg backend: nothing opens a window)."""
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+STYLE = {"font.size": 8, "axes.labelsize": 9, "legend.fontsize": 7, "figure.dpi": 150,
+         "savefig.dpi": 300, "axes.grid": True, "grid.alpha": 0.3, "font.family": "serif"}
+plt.rcParams.update(STYLE)
+
+
+def save(fig, folder, name):
+    """Write fig as folder/name.png and .pdf, each atomically, and close it."""
+    os.makedirs(folder, exist_ok=True)
+    for ext in ("png", "pdf"):
+        tmp = os.path.join(folder, f".tmp-{name}.{ext}")
+        fig.savefig(tmp, format=ext)
+        os.replace(tmp, os.path.join(folder, f"{name}.{ext}"))
+    plt.close(fig)
