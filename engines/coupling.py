@@ -51,6 +51,7 @@ class HydroParams:
     expo_rz: float = forces.EXPO_RZ
     lift: bool = True
     sampling: str = "point"        # see engines.concentration.sample
+    profile_table: list = None     # [z, u, du/dz] (m, m/s, 1/s) replacing Eq. 9 (e.g. a Brinkman profile)
 
     def validate(self):
         if self.drag_law not in forces.DRAG_LAWS:
@@ -126,9 +127,10 @@ class Coupling:
         factor = self.ramp_factor()
         if p.sampling == "slice":
             z = concentration.centre_of_slice(z, p.slice_z0, p.slice_dz)
-        u = np.zeros((len(z), 3))
-        u[:, 0] = factor * profile.fluid_velocity(z, p.surface, p.shear_rate, p.penetration)
-        return u, factor * profile.vorticity(z, p.surface, p.shear_rate, p.penetration)
+        speed, shear = prescribed(p, z)
+        u, vort = np.zeros((len(z), 3)), np.zeros((len(z), 3))
+        u[:, 0], vort[:, 1] = factor * speed, factor * shear
+        return u, vort
 
     def compute(self):
         """Fluid force and torque on the free spheres now, without applying them."""
@@ -153,6 +155,21 @@ class Coupling:
             for s, u in zip(self.lid, u_lid[:, 0].tolist()):
                 s.vel = (u, 0.0, 0.0)
             self.lid_factor = factor
+
+
+def prescribed(params, z):
+    """Full-strength fluid velocity u(z) and shear du/dz of a coupling's profile.
+
+    Eq. 9 unless the parameters carry a ``profile_table``: then linear interpolation in the
+    table, u = 0 below it and u' = S above it."""
+    z = np.asarray(z, dtype=float)
+    if params.profile_table is None:
+        return (profile.fluid_velocity(z, params.surface, params.shear_rate, params.penetration),
+                profile.fluid_shear(z, params.surface, params.shear_rate, params.penetration))
+    tz, tu, tdu = (np.asarray(c, dtype=float) for c in params.profile_table)
+    above = z > tz[-1]
+    u = np.where(above, tu[-1] + params.shear_rate * (z - tz[-1]), np.interp(z, tz, tu, left=0.0))
+    return u, np.where(above, params.shear_rate, np.interp(z, tz, tdu, left=0.0))
 
 
 _current = None

@@ -13,7 +13,7 @@ from yade_scripts import scene
 from yade import O
 
 from analysis import results
-from engines import concentration, coupling, measures, profile
+from engines import brinkman, concentration, coupling, measures
 
 FIXED_ROW_D = 0.6         # bed spheres with centres this many d above the floor's top are fixed
 PROFILE_SLICE_D = 0.5     # slice thickness of the in-bed profiles, d
@@ -44,8 +44,26 @@ def fix_bottom_row(bed, d):
     return len(fixed)
 
 
-def hydro_params(case, bed, surface, p_plus, **options):
-    """Coupling parameters of the prescribed flow over ``bed``; the ramp starts now."""
+PROFILES_KINDS = ("exponential", "brinkman")
+BRINKMAN_POINTS = 800     # heights of the tabulated Brinkman profile
+
+
+def brinkman_table(case, bed, permeability="drag"):
+    """[z, u, du/dz] of Brinkman's equation with the bed's porosity (engines/brinkman.py)."""
+    z_phi, phi = bed["porosity_profile"]["z_m"], bed["porosity_profile"]["phi"]
+    z, u, du = brinkman.solve(z_phi, phi, case.d, case.shear_rate, bed["bottom_m"], z_phi[-1], permeability,
+                              BRINKMAN_POINTS)
+    return [z.tolist(), u.tolist(), du.tolist()]
+
+
+def hydro_params(case, bed, surface, p_plus, profile_kind="exponential", permeability="drag", **options):
+    """Coupling parameters of the prescribed flow over ``bed``; the ramp starts now.
+
+    ``profile_kind="brinkman"`` replaces Eq. 9 by the bed's own Brinkman profile (P+ unused)."""
+    if profile_kind not in PROFILES_KINDS:
+        raise ValueError(f"profile: {profile_kind!r} not allowed (allowed: {', '.join(PROFILES_KINDS)})")
+    if profile_kind == "brinkman":
+        options["profile_table"] = brinkman_table(case, bed, permeability)
     return coupling.HydroParams(
         surface=surface, shear_rate=case.shear_rate, penetration=p_plus * case.length, slice_z0=-case.d,
         slice_dz=bed["slice_dz_m"], n_slices=bed["n_slices"], time_unit=case.time, flow_start=O.time,
@@ -108,10 +126,15 @@ class Recorder:
             warnings.simplefilter("ignore", RuntimeWarning)     # slices empty at every sample
             mean = np.nanmean(np.array(self.profiles), axis=0) if self.profiles else final
         phi = concentration.slice_profile(z, r, self.z0, self.dz, self.n, self.area)
-        u = profile.fluid_velocity(centres, hydro.surface, hydro.shear_rate, hydro.penetration)
+        u = coupling.prescribed(hydro, centres)[0]
         lp, us = self.case.length, self.case.u_star
         return [((c - self.surface) / lp, f / us, m / us, uu / us, p)
                 for c, f, m, uu, p in zip(centres, final, mean, u, phi)]
+
+
+def effective_p_plus(case, hydro):
+    """Slip velocity at the surface over S, in wall units: P+ itself for Eq. 9 (Eq. 7)."""
+    return float(coupling.prescribed(hydro, [hydro.surface])[0][0]) / case.shear_rate / case.length
 
 
 def install(case, bed, surface, p_plus, iter_period, **options):

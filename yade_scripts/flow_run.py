@@ -64,9 +64,10 @@ def start(case, out, meta_path):
                 bed_depth_plus=(surface - bed["bottom_m"]) / case.length, n_fixed_bottom=n_fixed, dt_s=O.dt,
                 dt_plus=O.dt / case.time, yade_version=scene.VERSION, git_commit=results.git_commit(),
                 threads=O.numThreads, status="running", resumed=0)
-    hydro = flow.install(case, bed, surface, P.P_plus, P.iter_period, ramp_t_plus=P.ramp_t_plus,
-                         ramp_shape=P.ramp_shape, drag_law=P.drag_law, lift=bool(P.lift), sampling=P.sampling)
-    meta["flow_start_s"] = hydro.flow_start
+    hydro = flow.install(case, bed, surface, P.P_plus, P.iter_period, profile_kind=P.profile,
+                         permeability=P.permeability, ramp_t_plus=P.ramp_t_plus, ramp_shape=P.ramp_shape,
+                         drag_law=P.drag_law, lift=bool(P.lift), sampling=P.sampling)
+    meta.update(flow_start_s=hydro.flow_start, effective_p_plus=flow.effective_p_plus(case, hydro))
     recorder = flow.Recorder(case, surface, bed)
     recorder.sample(0.0, 0.0, False)
     results.write_json(meta_path, meta)

@@ -7,7 +7,7 @@ before anything in results/ is touched. Pure Python: run_all.sh checks whole tab
 import os
 from dataclasses import dataclass
 
-from engines import concentration, forces, measures, profile, units
+from engines import brinkman, concentration, forces, measures, profile, units
 from yade_scripts.presets import PRESETS
 
 PHI_MAX = 0.64                 # random close packing: the densest bed the drag sees
@@ -50,6 +50,9 @@ SPEC = {
     "sampling": Param("point", "fluid fields at centres or slice values", ", ".join(concentration.SAMPLING), _one_of(concentration.SAMPLING)),
     "ramp_shape": Param("cosine", "start-up ramp shape", ", ".join(profile.RAMP_SHAPES), _one_of(profile.RAMP_SHAPES)),
     "ramp_t_plus": Param(20.0, "ramp duration, t+ (paper: 20)", "0 <= ramp_t_plus <= 1000", _number(0, 1000)),
+    "profile": Param("exponential", "prescribed in-bed profile: Eq. 9, or the bed's own Brinkman solution (P_plus unused)",
+                     "exponential, brinkman", _one_of(("exponential", "brinkman"))),
+    "permeability": Param("drag", "permeability of the Brinkman profile", ", ".join(brinkman.LAWS), _one_of(brinkman.LAWS)),
     "convention": Param("u_star", "how Table 1 is read (engines/units.py)", ", ".join(units.CONVENTIONS), _one_of(units.CONVENTIONS)),
     "checkpoint_t_plus": Param(5.0, "checkpoint interval, t+", "0.1 <= checkpoint_t_plus <= 10000", _number(0.1, 1e4)),
     "results_root": Param("results", "folder holding <preset>/beds and <preset>/runs", "a folder path", lambda v: isinstance(v, str) and v != ""),
