@@ -28,7 +28,8 @@ from . import concentration, forces, profile
 
 TAG = "hydro"
 COMMAND = "import engines.coupling as _hc; _hc.refresh()"
-MASK_BED, MASK_FLOOR, MASK_LID = 1, 1 | 2, 1 | 4   # Body.mask bits; all collide (bit 1)
+FLOOR_BIT, LID_BIT = 2, 4                        # Body.mask bits marking floor and lid spheres
+MASK_BED, MASK_FLOOR, MASK_LID = 1, 1 | FLOOR_BIT, 1 | LID_BIT   # all share bit 1, so all collide
 
 
 @dataclass
@@ -74,14 +75,15 @@ class Coupling:
         self.tag = O.tags[TAG]
         self.n_bodies = len(O.bodies)
         spheres = [b for b in O.bodies if b.shape.__class__.__name__ == "Sphere"]
-        free = [b for b in spheres if b.dynamic and not b.mask & 4]
-        fixed = [b for b in spheres if not (b.dynamic and not b.mask & 4)]
+        is_free = [b.dynamic and not b.mask & LID_BIT for b in spheres]
+        free = [b for b, f in zip(spheres, is_free) if f]
+        fixed = [b for b, f in zip(spheres, is_free) if not f]
         self.ids = [b.id for b in free]
         self.index = np.array(self.ids, dtype=int)
         self.all_ids_in_order = [b.id for b in O.bodies] == list(range(len(O.bodies)))
         self.states = [b.state for b in free]
         self.diameter = np.array([2.0 * b.shape.radius for b in free])
-        self.lid = [b.state for b in spheres if b.mask & 4]
+        self.lid = [b.state for b in spheres if b.mask & LID_BIT]
         self.lid_z = np.array([s.pos[2] for s in self.lid])
         self.phi_fixed = self._slices([b.state.pos[2] for b in fixed], [b.shape.radius for b in fixed])
         self.probe = (self.ids[0], self.states[0]) if self.ids else None

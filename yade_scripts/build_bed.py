@@ -21,7 +21,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))
 from yade_scripts import scene  # noqa: E402  (imports YADE)
 from yade_scripts.presets import preset, PRESETS  # noqa: E402
-from yade import O, pack, Vector3  # noqa: E402
+from yade import O, pack, utils, Vector3  # noqa: E402
 import numpy as np  # noqa: E402
 
 from engines import concentration, coupling, measures, units  # noqa: E402
@@ -71,7 +71,7 @@ def build(args):
         raise SystemExit(f"depth: {n} spheres do not fit a cloud below the lid; lower the preset depth")
     for centre, r in cloud:
         vel = rng.normal(0.0, START_SPEED * case.u_star, 3)
-        b = scene.utils.sphere(centre, r, material="grain", mask=coupling.MASK_BED)
+        b = utils.sphere(centre, r, material="grain", mask=coupling.MASK_BED)
         b.state.vel = Vector3(*vel)
         O.bodies.append(b)
     n_slices = int(np.ceil((lid_z + d) / (SLICE_D * d))) + 2
@@ -88,7 +88,7 @@ def build(args):
 
 
 def settle(case, args):
-    """Run until the rest criterion holds; returns (t+, mean, max) speeds in u* at the end."""
+    """Run until the rest criterion holds or max-t-plus passes: (t+, mean and largest speed in u*, at rest)."""
     chunk = max(1, int(round(CHECK_T_PLUS * case.time / O.dt)))
     start = time.time()
     while True:
@@ -112,7 +112,7 @@ def describe(case, meta):
     _, zf, rf, _ = scene.sphere_arrays(coupling.MASK_FLOOR)
     zs = np.concatenate([z, zf]); rs = np.concatenate([r, rf])
     phi = concentration.slice_profile(zs, rs, -case.d, meta["slice_dz_m"], meta["n_slices"], length * width)
-    centres = -case.d + (np.arange(meta["n_slices"]) + 0.5) * meta["slice_dz_m"]
+    centres = concentration.slice_centres(-case.d, meta["slice_dz_m"], meta["n_slices"])
     bottom = meta["bottom_m"]
     return dict(surface_m=surfaces, bed_depth_plus={m: (s - bottom) / case.length for m, s in surfaces.items()},
                 bed_depth_d={m: (s - bottom) / case.d for m, s in surfaces.items()},
