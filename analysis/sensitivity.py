@@ -2,12 +2,14 @@
 
     /usr/bin/python3 -m analysis.sensitivity [--table yade_scripts/sensitivity.table] [--results results]
 
-Each line of the table is the quick run of its P+ (Case 5, seed 1) with one thing changed
-(lift off, refresh period 25 or 100 steps, the mean-top surface, HydroForceEngine's drag
-law, the cell twice as long and wide, the bed twice as deep). The base is the quick
-preset's run of the same P+ and bed. Writes results/sensitivity/sensitivity.md and
-fig_sensitivity.png|pdf. The paper says a factor-two change of its numerical parameters
-changes little; "within 2x" tests that claim for each variant.
+Each line of the table is the base run of its P+ (Case 5, seed 1, the quick set-up, on the
+"sens" preset's bed) with one thing changed (lift off, refresh period 25 or 100 steps, the
+mean-top surface, HydroForceEngine's drag law, the cell twice as long and wide, the bed
+twice as deep); each is compared with the base run of the same P+. The wide and deep
+variants have beds of their own, so their ratio includes bed-to-bed variation (see the
+ensemble's spread). Writes results/sensitivity/sensitivity.md and fig_sensitivity.png|pdf.
+The paper says a factor-two change of its numerical parameters changes little; "within 2x"
+tests that claim for each variant.
 """
 import argparse
 import os
@@ -27,12 +29,19 @@ def variant(description):
     return description.split("_")[1]          # sens_<variant>_case5_P<p>_seed1
 
 
+BASE = "base"
+
+
 def rows(table, root):
+    lines = tables.read(table)
+    base_of = {r["P_plus"]: r for r in lines if variant(r["description"]) == BASE}
     out, missing = [], []
-    for r in tables.read(table):
+    for r in lines:
         p = r["P_plus"]
+        if variant(r["description"]) == BASE or p not in base_of:
+            continue
         run, status = stored.load_run(run_folder(root, r["preset"], r["description"]))
-        base, base_status = stored.load_run(run_folder(root, "quick", f"case{r['case']}_P{p:g}_seed{r['seed']}"))
+        base, base_status = stored.load_run(run_folder(root, base_of[p]["preset"], base_of[p]["description"]))
         if run is None or base is None:
             missing.append(f"{r['description']} ({status if run is None else 'base ' + base_status})")
             continue
@@ -44,7 +53,7 @@ def rows(table, root):
 
 
 def markdown(out, missing):
-    lines = ["| variant | P+ | steady v_t+ | base (quick) | ratio | within 2x | wall time (s) |", "|---|---|---|---|---|---|---|"]
+    lines = ["| variant | P+ | steady v_t+ | base | ratio | within 2x | wall time (s) |", "|---|---|---|---|---|---|---|"]
     for r in out:
         within = "yes" if 1 / FACTOR_TWO <= r["ratio"] <= FACTOR_TWO else "no"
         lines.append(f"| {r['variant']} | {r['p_plus']:g} | {r['value']:.3g} +- {r['stderr']:.2g} | {r['base']:.3g} +- "
@@ -65,7 +74,7 @@ def figure(out):
     ax.axhspan(1 / FACTOR_TWO, FACTOR_TWO, color="0.9", zorder=0, lw=0)
     ax.axhline(1, color="0.5", lw=0.6)
     ax.set_xticks(range(len(names)), names, rotation=30)
-    ax.set_ylabel(r"steady $v_{t,+}$ / quick run's")
+    ax.set_ylabel(r"steady $v_{t,+}$ / base run's")
     ax.set_title("Case 5 sensitivity (grey: within a factor 2)", fontsize=8)
     ax.legend(fontsize=6)
     fig.tight_layout()

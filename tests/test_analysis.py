@@ -119,3 +119,25 @@ def test_ensemble_fit_includes_bed_to_bed_scatter(tmp_path):
     assert wide.n_interval[1] - wide.n_interval[0] > 5 * (narrow.n_interval[1] - narrow.n_interval[0])
     assert "bed-to-bed spread" in report.claim_vt_at_36(runs)[0]
     assert len(figures.first_bed(runs)) == 4
+
+
+def test_sensitivity_ratios_against_the_base_run(tmp_path):
+    from analysis import sensitivity
+    root = str(tmp_path)
+    table = tmp_path / "s.table"
+    lines = ["description case P_plus preset seed duration_t_plus ramp_t_plus lift"]
+    for name, preset, factor in (("base", "sens", 1.0), ("lift0", "sens", 0.25), ("wide", "wide", 1.5)):
+        for p in (1.4, 3.6):
+            desc = f"sens_{name}_case5_P{p:g}_seed1"
+            lines.append(f"{desc} 5 {p:g} '{preset}' 1 40 20 " + ("0" if name == "lift0" else "*"))
+            synthetic.write_run(root, preset, 5, p, factor * 5e-3 * p ** 3, name=desc, seed=int(10 * p))
+    table.write_text("\n".join(lines) + "\n")
+    out, missing = sensitivity.rows(str(table), root)
+    assert not missing and len(out) == 4                       # base lines are not compared with themselves
+    ratio = {(r["variant"], r["p_plus"]): r["ratio"] for r in out}
+    assert ratio[("lift0", 3.6)] == pytest.approx(0.25, rel=0.02)
+    assert ratio[("wide", 1.4)] == pytest.approx(1.5, rel=0.02)
+    text = sensitivity.markdown(out, missing)
+    assert "| lift0 | 3.6 |" in text and "| no |" in text.replace(" (not resolved)", "")
+    assert sensitivity.main(["--table", str(table), "--results", root]) == 0
+    assert (tmp_path / "sensitivity" / "fig_sensitivity.png").exists()

@@ -48,3 +48,12 @@ def test_flow_run_with_the_beds_own_brinkman_profile(smoke_study, tmp_path):
     profile = results.read_csv(os.path.join(run_folder(root, "smoke", "brink"), "profiles.csv"))
     inside = profile["y_plus"] < -2
     assert np.all(profile["u_plus"][inside] < 3.6 * np.exp(profile["y_plus"][inside] / 3.6))
+
+
+def test_penetration_report_of_the_smoke_bed(smoke_study):
+    assert penetration.main(["--results", smoke_study.root]) == 0
+    text = open(os.path.join(smoke_study.root, "penetration", "penetration.md")).read()
+    assert "| smoke/beds/case5_seed1 |" in text
+    bed = results.read_json(os.path.join(bed_folder(smoke_study.root, "smoke", 5, 1), "bed.json"))
+    p_eff = penetration.solve_bed(bed, "drag")[2]
+    assert 0 < p_eff["mean_top"] < p_eff["max"] < 3.6          # the bed implies less than Gyr & Schmid's slip
