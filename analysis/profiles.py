@@ -57,8 +57,8 @@ def vanish_height(height_plus, v_plus, u0_plus, fraction=VANISH_FRACTION):
     return float(h[first_fast - 1])
 
 
-def lags_everywhere(run, column="v_plus_mean"):
-    """True if the particles move slower than the fluid in every bed slice with particles."""
-    v, u = run.profiles[column], run.profiles["u_plus"]
-    keep = np.isfinite(v) & (run.profiles["y_plus"] <= 0)
-    return bool(np.all(v[keep] < u[keep]))
+def leading_heights(run, column="v_plus_mean"):
+    """y+ of the bed slices (y+ <= 0) where the particles move at least as fast as the fluid."""
+    v, u, y = run.profiles[column], run.profiles["u_plus"], run.profiles["y_plus"]
+    keep = np.isfinite(v) & (y <= 0)
+    return y[keep & (v >= u)]

@@ -90,21 +90,22 @@ def claim_vanish(runs):
 
 
 def claim_lag(runs):
-    out = [(p, profiles.lags_everywhere(r)) for p in (1.4, 3.6) for r in [nearest(runs, 5, p)] if r is not None]
+    out = [(p, profiles.leading_heights(r)) for p in (1.4, 3.6) for r in [nearest(runs, 5, p)] if r is not None]
     if not out:
         return "no Case 5 runs", "not testable"
-    return ", ".join(f"P+ = {p:g}: {'lag' if lag else 'lead somewhere'}" for p, lag in out), \
-        "agrees" if all(lag for _, lag in out) else "differs"
+    text = ", ".join(f"P+ = {p:g}: " + ("lag everywhere" if not lead.size else
+                                         "lead at y+ = " + ", ".join(f"{y:.1f}" for y in lead)) for p, lead in out)
+    return text, "agrees" if all(not lead.size for _, lead in out) else "differs"
 
 
 WHY = {
     "threshold": "the switch depends on how large the settling residual is, so on the settle criterion and the bed",
-    "exponent": "small cell and one bed per case (no ensemble); lift model; the soft contacts chosen for the paper's time step",
+    "exponent": "few resolved points and beds; small cell; lift model; the soft contacts chosen for the paper's time step",
     "vt": "see 'Where the model is fragile': lift, momentum budget, surface definition and cell size all move v_t+",
     "decades": "the range of P+ and how close the lowest P+ sits to the settling residual",
     "slope": "bed depth and cell size (quick/study beds are a few diameters deep)",
     "vanish": "bed depth: a bed shallower than the paper's cannot show it",
-    "lag": "a sphere lifted above the surface can outrun the mean flow at its centre height",
+    "lag": "deep in the bed the layers above drag grains along through their contacts, faster than the exponentially small local fluid",
 }
 
 
@@ -145,7 +146,7 @@ def report(preset_name, runs, skipped):
     text = [f"# Reproduction report: preset `{preset_name}`", "",
             f"Paper: {reference.PAPER}. Runs included: {len(runs)}; left out (not complete): "
             f"{', '.join(skipped) if skipped else 'none'}.",
-            f"YADE {meta.get('yade_version', '?')}, package commit {meta.get('git_commit', '?')}, "
+            f"YADE {meta.get('yade_version', '?')}, package commits {', '.join(sorted({r.meta['git_commit'] for r in runs}))}, "
             f"seeds {sorted({r.meta['params']['seed'] for r in runs})}, {meta.get('threads', '?')} thread(s).", "",
             f"Definitions: {steady.WINDOW_TEXT}.", "",
             "## The paper's claims against this reproduction", "",
