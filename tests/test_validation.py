@@ -8,7 +8,7 @@ import pytest
 
 from tests.conftest import REPO
 from yade_scripts import params
-from yade_scripts.presets import bed_folder, run_folder
+from yade_scripts.presets import PRESETS, bed_folder, run_folder
 
 HEADER = "description case P_plus preset seed duration_t_plus ramp_t_plus"
 GOOD = "ok 5 3.6 'smoke' 1 1.5 0.5"
@@ -42,7 +42,7 @@ BAD = [
     ("non-numeric", "x 5 abc 'smoke' 1 1.5 0.5", "P_plus: 'abc'"),
     ("unquoted string", "x 5 3.6 smoke 1 1.5 0.5", "preset: 'smoke'"),
     ("missing value", "x 5 3.6 'smoke' 1 1.5", "6 values for 7 columns"),
-    ("unknown preset", "x 5 3.6 'huge' 1 1.5 0.5", "preset: 'huge' not allowed (smoke, quick, study, paper)"),
+    ("unknown preset", "x 5 3.6 'huge' 1 1.5 0.5", f"preset: 'huge' not allowed ({', '.join(PRESETS)})"),
     ("duration zero", "x 5 3.6 'smoke' 1 0 0.5", "duration_t_plus: 0 not allowed (0 < duration_t_plus"),
     ("duration negative", "x 5 3.6 'smoke' 1 -3 0.5", "duration_t_plus: -3 not allowed"),
 ]
