@@ -63,8 +63,9 @@ def prepare(bed_dir, tiles, variant):
     bed = tile(bed_dir, *tiles)
     flow.fix_bottom_row(bed, CASE.d)
     surface = bed["surface_m"]["max"]
-    hydro = flow.hydro_params(CASE, bed, surface, P_PLUS, ramp_t_plus=0.0, lift=variant == "coupled",
-                              drag_law="difelice" if variant == "coupled" else "hfe")
+    ours = variant != "hfe"            # bare freezes the forces of one of our refreshes, lift included
+    hydro = flow.hydro_params(CASE, bed, surface, P_PLUS, ramp_t_plus=0.0, lift=ours,
+                              drag_law="difelice" if ours else "hfe")
     if variant == "bare":
         O.engines = scene.engines(coupling.runner(hydro, 10 ** 9))      # one refresh, then frozen
     elif variant == "coupled":
