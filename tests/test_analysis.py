@@ -129,7 +129,7 @@ def test_sensitivity_ratios_against_the_base_run(tmp_path):
     for name, preset, factor in (("base", "sens", 1.0), ("lift0", "sens", 0.25), ("wide", "wide", 1.5)):
         for p in (1.4, 3.6):
             desc = f"sens_{name}_case5_P{p:g}_seed1"
-            lines.append(f"{desc} 5 {p:g} '{preset}' 1 40 20 " + ("0" if name == "lift0" else "*"))
+            lines.append(f"{desc} 5 {p:g} '{preset}' 1 40 20 " + ("0" if name == "lift0" else "1"))
             synthetic.write_run(root, preset, 5, p, factor * 5e-3 * p ** 3, name=desc, seed=int(10 * p))
     table.write_text("\n".join(lines) + "\n")
     out, missing = sensitivity.rows(str(table), root)

@@ -42,6 +42,7 @@ BAD = [
     ("non-numeric", "x 5 abc 'smoke' 1 1.5 0.5", "P_plus: 'abc'"),
     ("unquoted string", "x 5 3.6 smoke 1 1.5 0.5", "preset: 'smoke'"),
     ("missing value", "x 5 3.6 'smoke' 1 1.5", "6 values for 7 columns"),
+    ("yade-batch's default marker", "x 5 * 'smoke' 1 1.5 0.5", "P_plus: '*'"),
     ("unknown preset", "x 5 3.6 'huge' 1 1.5 0.5", f"preset: 'huge' not allowed ({', '.join(PRESETS)})"),
     ("duration zero", "x 5 3.6 'smoke' 1 0 0.5", "duration_t_plus: 0 not allowed (0 < duration_t_plus"),
     ("duration negative", "x 5 3.6 'smoke' 1 -3 0.5", "duration_t_plus: -3 not allowed"),

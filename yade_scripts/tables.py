@@ -11,6 +11,7 @@ import os
 import sys
 
 from engines import units
+from yade_scripts.params import SPEC
 from yade_scripts.presets import PRESETS
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -64,8 +65,10 @@ def read_lines(path):
                 raise ValueError(f"{path}:{number}: {len(words)} values for {len(header)} columns ({' '.join(header)})")
             row = {}
             for k, v in zip(header, words):
-                if v == "*":                     # yade-batch: this column's default
-                    continue
+                if v == "*":
+                    raise ValueError(f"{k}: '*' on {path}:{number} not allowed: YADE 2023.02a's readParamsFromTable "
+                                     f"evals the default it puts in its place, which fails for strings and numbers; "
+                                     f"write the value")
                 try:
                     row[k] = v if k == "description" else ast.literal_eval(v)
                 except (ValueError, SyntaxError):
@@ -98,7 +101,7 @@ def sensitivity_text():
     for name, pre_name, column, value in SENSITIVITY:
         pre = PRESETS[pre_name]
         for p in SENSITIVITY_P_PLUS:
-            changed = [str(value) if c == column else "*" for c in extra]
+            changed = [str(value) if c == column else repr(SPEC[c].default) for c in extra]
             lines.append(f"sens_{name}_case5_P{p:g}_seed1 5 {p:g} '{pre_name}' 1 {pre.duration_t_plus:g} "
                          f"{pre.ramp_t_plus:g} " + " ".join(changed))
     return "\n".join(lines) + "\n"
