@@ -16,7 +16,8 @@ from yade_scripts import tables
 
 
 def make_all(preset_dir, preset_name, table=None):
-    expected = [r["description"] for r in tables.read(table)] if table else ()
+    rows = tables.read(table) if table else []
+    expected = [r["description"] for r in rows if r.get("preset", preset_name) == preset_name]
     runs, skipped = stored.load(preset_dir, expected)
     if not runs:
         print(f"error: no complete runs under {preset_dir}/runs", file=sys.stderr)

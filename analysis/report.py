@@ -103,8 +103,8 @@ WHY = {
     "exponent": "few resolved points and beds; small cell; lift model; the soft contacts chosen for the paper's time step",
     "vt": "see 'Where the model is fragile': lift, momentum budget, surface definition and cell size all move v_t+",
     "decades": "the range of P+ and how close the lowest P+ sits to the settling residual",
-    "slope": "bed depth and cell size (quick/study beds are a few diameters deep)",
-    "vanish": "bed depth: a bed shallower than the paper's cannot show it",
+    "slope": "bed depth and cell size (the quick bed is 6.8 d deep, the deep one 13 d)",
+    "vanish": "bed depth and cell size (the paper does not give its H+); contacts carry motion down from the moving top",
     "lag": "deep in the bed the layers above drag grains along through their contacts, faster than the exponentially small local fluid",
 }
 
