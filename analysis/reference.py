@@ -23,6 +23,8 @@ C_IMPLIED = VT_AT_GYR_SCHMID / GYR_SCHMID_P_PLUS ** 3      # ~5e-3
 SLOPE_CHANGE_FRACTION = 0.20
 # Fig. 6 (Case 5, P+ = 3.6): particle velocity nearly vanishes below y+ + H+ = 28.
 VANISH_HEIGHT_PLUS = 28.0
+# Problem set-up: results change little when numerical parameters change "by a factor of two".
+INSENSITIVITY_FACTOR = 2.0
 
 
 def soulsby_whitehouse(d, s=2.65, nu=1e-6, g=9.81):

@@ -4,7 +4,6 @@ import numpy as np
 from analysis import fit, profiles, reference, steady
 from analysis.figures import by_point, first_bed, nearest, steady_of
 
-FACTOR_TWO = 2.0   # the paper calls results insensitive within a factor-two change
 
 
 def claim_threshold(runs):
@@ -46,7 +45,8 @@ def claim_vt_at_36(runs):
     spread = (f"bed-to-bed spread {np.std([s.value for s in beds], ddof=1):.2g} over {len(beds)} beds" if len(beds) > 1
               else f"stderr {beds[0].stderr:.2g}, one bed")
     ratio = value / reference.VT_AT_GYR_SCHMID
-    verdict = "agrees (within a factor 2)" if 1 / FACTOR_TWO <= ratio <= FACTOR_TWO else "differs"
+    factor = reference.INSENSITIVITY_FACTOR
+    verdict = "agrees (within a factor 2)" if 1 / factor <= ratio <= factor else "differs"
     return f"{value:.3g} ({spread}) at P+ = {run.p_plus:g}, {ratio:.2g} x the paper's", verdict
 
 

@@ -18,11 +18,11 @@ import sys
 import numpy as np
 
 from analysis.style import plt, save
-from analysis import figures, results, runs as stored
+from analysis import figures, reference, results, runs as stored
 from yade_scripts import tables
 from yade_scripts.presets import run_folder
 
-FACTOR_TWO = 2.0
+FACTOR = reference.INSENSITIVITY_FACTOR     # the paper: "a factor of two" changes little
 
 
 def variant(description):
@@ -55,7 +55,7 @@ def rows(table, root):
 def markdown(out, missing):
     lines = ["| variant | P+ | steady v_t+ | base | ratio | within 2x | wall time (s) |", "|---|---|---|---|---|---|---|"]
     for r in out:
-        within = "yes" if 1 / FACTOR_TWO <= r["ratio"] <= FACTOR_TWO else "no"
+        within = "yes" if 1 / FACTOR <= r["ratio"] <= FACTOR else "no"
         lines.append(f"| {r['variant']} | {r['p_plus']:g} | {r['value']:.3g} +- {r['stderr']:.2g} | {r['base']:.3g} +- "
                      f"{r['base_stderr']:.2g} | {r['ratio']:.3g} | {within if r['resolved'] else within + ' (not resolved)'} |"
                      f" {r['wall_s']:.0f} |")
@@ -71,7 +71,7 @@ def figure(out):
         mine = [r for r in out if r["p_plus"] == p]
         ax.semilogy([names.index(r["variant"]) + 0.12 * (k - 1) for r in mine], [r["ratio"] for r in mine], "o^s"[k % 3],
                     ls="none", label=f"$P_+$ = {p:g}")
-    ax.axhspan(1 / FACTOR_TWO, FACTOR_TWO, color="0.9", zorder=0, lw=0)
+    ax.axhspan(1 / FACTOR, FACTOR, color="0.9", zorder=0, lw=0)
     ax.axhline(1, color="0.5", lw=0.6)
     ax.set_xticks(range(len(names)), names, rotation=30)
     ax.set_ylabel(r"steady $v_{t,+}$ / base run's")

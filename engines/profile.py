@@ -9,6 +9,7 @@ is Eq. 9: u+ = y+ + P+ above, P+ exp(y+/P+) below.
 import numpy as np
 
 RAMP_SHAPES = ("cosine", "linear")
+KINDS = ("exponential", "brinkman")    # Eq. 9, or a tabulated profile (engines/brinkman.py)
 
 
 def slip_velocity(shear_rate, penetration):

@@ -13,7 +13,7 @@ from yade_scripts import scene
 from yade import O
 
 from analysis import results
-from engines import brinkman, concentration, coupling, measures
+from engines import brinkman, concentration, coupling, measures, profile
 
 FIXED_ROW_D = 0.6         # bed spheres with centres this many d above the floor's top are fixed
 PROFILE_SLICE_D = 0.5     # slice thickness of the in-bed profiles, d
@@ -44,7 +44,6 @@ def fix_bottom_row(bed, d):
     return len(fixed)
 
 
-PROFILES_KINDS = ("exponential", "brinkman")
 BRINKMAN_POINTS = 800     # heights of the tabulated Brinkman profile
 
 
@@ -60,8 +59,8 @@ def hydro_params(case, bed, surface, p_plus, profile_kind="exponential", permeab
     """Coupling parameters of the prescribed flow over ``bed``; the ramp starts now.
 
     ``profile_kind="brinkman"`` replaces Eq. 9 by the bed's own Brinkman profile (P+ unused)."""
-    if profile_kind not in PROFILES_KINDS:
-        raise ValueError(f"profile: {profile_kind!r} not allowed (allowed: {', '.join(PROFILES_KINDS)})")
+    if profile_kind not in profile.KINDS:
+        raise ValueError(f"profile: {profile_kind!r} not allowed (allowed: {', '.join(profile.KINDS)})")
     if profile_kind == "brinkman":
         options["profile_table"] = brinkman_table(case, bed, permeability)
     return coupling.HydroParams(

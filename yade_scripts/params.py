@@ -51,7 +51,7 @@ SPEC = {
     "ramp_shape": Param("cosine", "start-up ramp shape", ", ".join(profile.RAMP_SHAPES), _one_of(profile.RAMP_SHAPES)),
     "ramp_t_plus": Param(20.0, "ramp duration, t+ (paper: 20)", "0 <= ramp_t_plus <= 1000", _number(0, 1000)),
     "profile": Param("exponential", "prescribed in-bed profile: Eq. 9, or the bed's own Brinkman solution (P_plus unused)",
-                     "exponential, brinkman", _one_of(("exponential", "brinkman"))),
+                     ", ".join(profile.KINDS), _one_of(profile.KINDS)),
     "permeability": Param("drag", "permeability of the Brinkman profile", ", ".join(brinkman.LAWS), _one_of(brinkman.LAWS)),
     "convention": Param("u_star", "how Table 1 is read (engines/units.py)", ", ".join(units.CONVENTIONS), _one_of(units.CONVENTIONS)),
     "checkpoint_t_plus": Param(5.0, "checkpoint interval, t+", "0.1 <= checkpoint_t_plus <= 10000", _number(0.1, 1e4)),
