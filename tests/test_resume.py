@@ -9,6 +9,7 @@ import time
 import numpy as np
 import pytest
 
+from analysis import results
 from tests.conftest import REPO
 from yade_scripts.presets import bed_folder, run_folder
 
@@ -76,6 +77,8 @@ def test_killed_and_resumed_run_equals_an_uninterrupted_one(smoke_study, uninter
     assert series == expected_series, f"time series differ (kill seed {seed})"
     for key, value in expected_state.items():
         assert np.array_equal(state[key], value), f"{key} differs (kill seed {seed})"
+    meta = results.read_json(os.path.join(run_folder(root, "smoke", "resume"), "meta.json"))
+    assert meta["resumed"] == sum(c == -signal.SIGKILL for c in codes) and meta["wall_time_s"] > 0
     rows = series.strip().splitlines()[1:]
     t = [float(r.split(",")[0]) for r in rows]
     assert len(t) == 16 and np.all(np.diff(t) > 0)            # no duplicated or missing row

@@ -93,6 +93,7 @@ def main():
         recorder = flow.Recorder(case, meta["surface_m"], meta)
         print(f"run {description()}: resuming from {checkpoint}", flush=True)
     done = flow.restore_checkpoint(checkpoint, recorder)   # every run goes on from its saved state
+    spent_before = meta.get("wall_time_s", 0.0)
     steps_per_sample = max(1, int(round(SAMPLE_T_PLUS * case.time / O.dt)))
     n_samples = int(round(P.duration_t_plus / SAMPLE_T_PLUS))
     per_checkpoint = max(1, int(round(P.checkpoint_t_plus / SAMPLE_T_PLUS)))
@@ -113,6 +114,8 @@ def main():
         if k % per_checkpoint == 0 or k == n_samples:
             results.write_csv(os.path.join(out, "timeseries.csv"), results.TIMESERIES, recorder.rows)
             flow.save_checkpoint(out, k, recorder)
+            meta["wall_time_s"] = spent_before + time.time() - wall    # a killed segment counts up to here
+            results.write_json(meta_path, meta)
             flow.restore_checkpoint(flow.latest_checkpoint(out), recorder)
     if status == "complete":
         hydro = flow.coupling.current().params
@@ -122,7 +125,7 @@ def main():
         VTKExporter(os.path.join(out, "spheres")).exportSpheres(what=dict(vel="b.state.vel"))
         meta.update(final_vt_plus=recorder.rows[-1][1], momentum_budget=flow.momentum_budget(case, recorder.area))
     meta.update(status=status, n_spheres=len(recorder.bed), steps=O.iter,
-                wall_time_s=meta.get("wall_time_s", 0.0) + time.time() - wall)
+                wall_time_s=spent_before + time.time() - wall)
     results.write_json(meta_path, meta)
     print(f"run {meta['description']}: {status}; results in {out}", flush=True)
     if status != "complete":
