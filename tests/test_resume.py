@@ -78,7 +78,8 @@ def test_killed_and_resumed_run_equals_an_uninterrupted_one(smoke_study, uninter
     for key, value in expected_state.items():
         assert np.array_equal(state[key], value), f"{key} differs (kill seed {seed})"
     meta = results.read_json(os.path.join(run_folder(root, "smoke", "resume"), "meta.json"))
-    assert meta["resumed"] == sum(c == -signal.SIGKILL for c in codes) and meta["wall_time_s"] > 0
+    # a kill can land before the restarted process resumes (while YADE imports): at most one per kill
+    assert 1 <= meta["resumed"] <= sum(c == -signal.SIGKILL for c in codes) and meta["wall_time_s"] > 0
     rows = series.strip().splitlines()[1:]
     t = [float(r.split(",")[0]) for r in rows]
     assert len(t) == 16 and np.all(np.diff(t) > 0)            # no duplicated or missing row

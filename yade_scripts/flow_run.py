@@ -90,6 +90,7 @@ def main():
         checkpoint = flow.latest_checkpoint(out)
     else:
         meta = dict(old, resumed=old.get("resumed", 0) + 1)
+        results.write_json(meta_path, meta)
         recorder = flow.Recorder(case, meta["surface_m"], meta)
         print(f"run {description()}: resuming from {checkpoint}", flush=True)
     done = flow.restore_checkpoint(checkpoint, recorder)   # every run goes on from its saved state
