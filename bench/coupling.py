@@ -2,19 +2,23 @@
 
 On a settled bed (the quick preset's Case 5 bed, tiled periodically to the size wanted:
 contacts are re-detected, the state is otherwise the settled one) under the P+ = 3.6 flow,
-in one process and for the same number of steps, it times (a) the bare DEM: the same bed
-with the fluid forces of one refresh frozen (so it moves as the coupled bed does, and the
-difference is the refresh alone), (b) the DEM with this package's coupling refreshing every
-50 steps, (c) the DEM with YADE's C++ HydroForceEngine applying the same prescribed profile
-every step (its drag law, lift off, our concentrations). Each variant starts from the same
-state; the variants are interleaved, repeated, and the median ms/step kept. YADE's own
-per-engine timer gives the coupling's time directly as a second, drift-free measure. Then a
-scaling run (bare and coupled) at about 1k, 4k and 16k spheres. Writes
+one scene alternates blocks of the same number of steps between three variants:
+(a) bare: the DEM with the fluid forces of the last refresh frozen (the bed moves as the
+coupled one does, so the difference is the refreshing alone), (b) coupled: this package's
+coupling refreshing every 50 steps, (c) hfe: YADE's C++ HydroForceEngine applying the same
+prescribed profile every step (its drag law, lift off, our concentrations). Switching is
+done between timed blocks (the PyRunner's iterPeriod, the HydroForceEngine's ``dead``),
+and the block order rotates from cycle to cycle. Neighbouring blocks see the same bed and
+the same machine: this virtual machine's speed drifts by tens of per cent over minutes,
+which separate runs of a few seconds each cannot tell from the effect. Reported: the median
+ms/step of each variant, the overheads from those medians (the paired one too: the median
+over cycles of coupled/bare), and the coupling's own time from YADE's per-engine timer.
+Then the same for bare and coupled at about 1k, 4k and 16k spheres. Writes
 results/bench/coupling.json.
 
-    /usr/bin/python3 bench/coupling.py [--steps 2000] [--repeats 3] [--no-scaling]
+    /usr/bin/python3 bench/coupling.py [--cycles 400] [--block 50] [--no-scaling]
 
-Builds the quick bed first if it is missing (about 3 minutes). Takes about 6 minutes.
+Builds the quick bed first if it is missing (about 3 minutes). Takes about 5 minutes.
 """
 import argparse
 import os
@@ -36,6 +40,8 @@ from engines import concentration, coupling, profile, units  # noqa: E402
 CASE = units.case(5)
 P_PLUS = 3.6
 ITER_PERIOD = 50
+FROZEN = 10 ** 9                   # an iterPeriod that never comes: the forces stay as they are
+VARIANTS = ("bare", "coupled", "hfe")
 TILES = {"1k": (3, 1), "2k": (3, 2), "4k": (5, 2), "16k": (8, 5)}
 
 
@@ -59,53 +65,98 @@ def tile(bed_dir, nx, ny):
     return dict(bed, cell_m=[nx * length, ny * width, height])
 
 
-def prepare(bed_dir, tiles, variant):
+def hydro_force_engine(hydro, bed, ours, surface):
+    """YADE's HydroForceEngine with our concentrations and the full-strength Eq. 9 profile."""
+    area = bed["cell_m"][0] * bed["cell_m"][1]
+    hfe = HydroForceEngine(densFluid=hydro.rho_fluid, viscoDyn=hydro.mu, zRef=hydro.slice_z0, deltaZ=hydro.slice_dz,
+                           nCell=hydro.n_slices, vCell=area * hydro.slice_dz, gravity=hydro.gravity, ids=ours.ids,
+                           expoRZ=hydro.expo_rz, lift=False, dead=True, label="hfe")
+    hfe.initialization()
+    hfe.phiPart = ours.phi.tolist()
+    centres = concentration.slice_centres(hydro.slice_z0, hydro.slice_dz, hydro.n_slices)
+    hfe.vxFluid = [0.0] + profile.fluid_velocity(centres, surface, hydro.shear_rate, hydro.penetration).tolist()
+    return hfe
+
+
+def prepare(bed_dir, tiles):
+    """The tiled bed under the flow, with both engines in place; returns the sphere count."""
     bed = tile(bed_dir, *tiles)
     flow.fix_bottom_row(bed, CASE.d)
     surface = bed["surface_m"]["max"]
-    ours = variant != "hfe"            # bare freezes the forces of one of our refreshes, lift included
-    hydro = flow.hydro_params(CASE, bed, surface, P_PLUS, ramp_t_plus=0.0, lift=ours,
-                              drag_law="difelice" if ours else "hfe")
-    if variant == "bare":
-        O.engines = scene.engines(coupling.runner(hydro, 10 ** 9))      # one refresh, then frozen
-    elif variant == "coupled":
-        O.engines = scene.engines(coupling.runner(hydro, ITER_PERIOD))
-    else:
-        O.engines = scene.engines(coupling.runner(hydro, 10 ** 9))      # only to compute phi once
-        O.run(1, True)
-        ours = coupling.current()
-        area = bed["cell_m"][0] * bed["cell_m"][1]
-        hfe = HydroForceEngine(densFluid=hydro.rho_fluid, viscoDyn=hydro.mu, zRef=hydro.slice_z0, deltaZ=hydro.slice_dz,
-                               nCell=hydro.n_slices, vCell=area * hydro.slice_dz, gravity=hydro.gravity, ids=ours.ids,
-                               expoRZ=hydro.expo_rz, lift=False, label="hfe")
-        O.engines = scene.engines(hfe)
-        hfe.initialization()
-        hfe.phiPart = ours.phi.tolist()
-        centres = concentration.slice_centres(hydro.slice_z0, hydro.slice_dz, hydro.n_slices)
-        hfe.vxFluid = [0.0] + profile.fluid_velocity(centres, surface, hydro.shear_rate, hydro.penetration).tolist()
-        O.forces.reset()
-        for i in ours.ids:                     # the coupling's forces must not linger
-            O.forces.setPermF(i, (0.0, 0.0, 0.0))
+    hydro = flow.hydro_params(CASE, bed, surface, P_PLUS, ramp_t_plus=0.0)
+    O.engines = scene.engines(coupling.runner(hydro, ITER_PERIOD))
+    O.run(1, True)                                      # the first refresh: the coupling and its phi
+    O.engines = O.engines[:-1] + [hydro_force_engine(hydro, bed, coupling.current(), surface), O.engines[-1]]
     return sum(1 for b in O.bodies if b.mask == coupling.MASK_BED)
 
 
-def time_steps(steps, warmup=100):
-    O.run(warmup, True)
-    O.timingEnabled = True
+def engine(label):
+    return next(e for e in O.engines if e.label == label)
+
+
+def switch(variant):
+    """Make the scene run ``variant`` from the next step on (untimed)."""
+    runner, hfe = engine("hydro"), engine("hfe")
+    ours = coupling.current()
+    if variant == "hfe":
+        for i in ours.ids:                          # our forces must not act alongside HFE's
+            O.forces.setPermF(i, (0.0, 0.0, 0.0))
+            O.forces.setPermT(i, (0.0, 0.0, 0.0))
+    elif not hfe.dead:
+        ours.refresh()                              # back from HFE: our forces of now
+    runner.iterPeriod = ITER_PERIOD if variant == "coupled" else FROZEN
+    hfe.dead = variant != "hfe"
+
+
+def time_block(variant, steps):
+    """(ms/step, the coupling's own ms/step) of ``steps`` steps of ``variant``.
+
+    The time is the sum of YADE's per-engine timers (a steady clock read around each engine,
+    in the simulation thread): O.run(n, True) returns only at the next of its 40 ms polls,
+    which would put up to 40 ms of idling into every block."""
+    switch(variant)
     for e in O.engines:
         e.execTime = 0
-    start = time.perf_counter()
     O.run(steps, True)
-    ms = (time.perf_counter() - start) / steps * 1e3
-    engine = {e.label or type(e).__name__: e.execTime / steps / 1e6 for e in O.engines}
+    per_step = 1e-6 / steps
+    return sum(e.execTime for e in O.engines) * per_step, engine("hydro").execTime * per_step
+
+
+def alternate(variants, cycles, steps, label):
+    """Blocks of each variant, in an order rotating each cycle; ms/step and engine ms/step lists."""
+    O.timingEnabled = True
+    for v in variants:                              # warm-up, untimed
+        time_block(v, steps)
+    ms = {v: [] for v in variants}
+    engine_ms = []
+    start = time.monotonic()
+    for c in range(cycles):
+        for v in variants[c % len(variants):] + variants[:c % len(variants)]:
+            t, e = time_block(v, steps)
+            ms[v].append(t)
+            if v == "coupled":
+                engine_ms.append(e)
+        if (c + 1) % max(1, cycles // 10) == 0 or c + 1 == cycles:
+            eta = (time.monotonic() - start) * (cycles - c - 1) / (c + 1)
+            medians = ", ".join(f"{v} {statistics.median(ms[v]):.3f}" for v in variants)
+            print(f"{label}: cycle {c + 1}/{cycles} ({100 * (c + 1) // cycles} %, ETA {eta:.0f} s), "
+                  f"median ms/step so far: {medians}", flush=True)
     O.timingEnabled = False
-    return ms, engine
+    return ms, engine_ms
 
 
-def measure(bed_dir, tiles, variant, steps):
-    n = prepare(bed_dir, tiles, variant)
-    ms, per_engine = time_steps(steps)
-    return n, ms, per_engine
+def summary(ms, engine_ms):
+    med = {v: statistics.median(t) for v, t in ms.items()}
+    out = {f"{v}_ms_per_step": m for v, m in med.items()}
+    ratios = np.array(ms["coupled"]) / np.array(ms["bare"])
+    resampled = np.median(np.random.default_rng(0).choice(ratios, (2000, len(ratios))), axis=1)
+    out.update(overhead=med["coupled"] / med["bare"] - 1, overhead_paired=float(np.median(ratios)) - 1,
+               overhead_paired_ci95=(np.percentile(resampled, [2.5, 97.5]) - 1).tolist(),
+               coupling_engine_ms_per_step=statistics.median(engine_ms))
+    out["engine_overhead"] = out["coupling_engine_ms_per_step"] / (med["coupled"] - out["coupling_engine_ms_per_step"])
+    if "hfe" in med:
+        out["hfe_overhead"] = med["hfe"] / med["bare"] - 1
+    return out
 
 
 def quick_preset_time(root="results"):
@@ -125,48 +176,37 @@ def machine():
 
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--steps", type=int, default=2000)
-    p.add_argument("--repeats", type=int, default=5)
+    p.add_argument("--cycles", type=int, default=400)
+    p.add_argument("--block", type=int, default=ITER_PERIOD, help="steps per timed block (a multiple of 50)")
     p.add_argument("--no-scaling", action="store_true")
     a = p.parse_args(argv)
+    if a.cycles < 1 or a.block < ITER_PERIOD or a.block % ITER_PERIOD:
+        sys.exit(f"--cycles must be >= 1 and --block a positive multiple of {ITER_PERIOD}")
     bed_dir = bed_folder("results", "quick", 5, 1)
     if not os.path.exists(os.path.join(bed_dir, "bed.json")):
         subprocess.check_call(["/usr/bin/python3", "-m", "yade_scripts.study", "beds", "--preset", "quick"])
-    times = {v: [] for v in ("bare", "coupled", "hfe")}
-    engine_ms = []
-    for r in range(a.repeats):
-        for variant in times:
-            n, ms, per_engine = measure(bed_dir, TILES["2k"], variant, a.steps)
-            times[variant].append(ms)
-            if variant == "coupled":
-                engine_ms.append(per_engine["hydro"])
-            print(f"repeat {r + 1}/{a.repeats} {variant:8s} {n} spheres: {ms:.3f} ms/step", flush=True)
-    med = {v: statistics.median(t) for v, t in times.items()}
-    out = dict(bare_ms_per_step=med["bare"], coupled_ms_per_step=med["coupled"], hfe_ms_per_step=med["hfe"],
-               overhead=(med["coupled"] - med["bare"]) / med["bare"], hfe_overhead=(med["hfe"] - med["bare"]) / med["bare"],
-               coupling_engine_ms_per_step=statistics.median(engine_ms),
-               engine_overhead=statistics.median(engine_ms) / (med["coupled"] - statistics.median(engine_ms)),
-               n_spheres=n, iter_period=ITER_PERIOD,
-               steps=a.steps, repeats=a.repeats, all_ms_per_step=times, machine=machine(),
-               git_commit=results.git_commit())
+    n = prepare(bed_dir, TILES["2k"])
+    ms, engine_ms = alternate(VARIANTS, a.cycles, a.block, f"{n} spheres")
+    out = dict(summary(ms, engine_ms), n_spheres=n, iter_period=ITER_PERIOD, block_steps=a.block, cycles=a.cycles,
+               all_ms_per_step=ms, machine=machine(), git_commit=results.git_commit())
     if not a.no_scaling:
         out["scaling"] = {}
         for name in ("1k", "4k", "16k"):
-            steps = max(200, a.steps * 2000 // (400 * TILES[name][0] * TILES[name][1]))
-            row = {}
-            for variant in ("bare", "coupled"):
-                n, ms, _ = measure(bed_dir, TILES[name], variant, steps)
-                row[variant + "_us_per_sphere_step"] = ms * 1e3 / n
-            row.update(n_spheres=n, steps=steps, overhead=row["coupled_us_per_sphere_step"] / row["bare_us_per_sphere_step"] - 1)
+            n = prepare(bed_dir, TILES[name])
+            cycles = max(20, a.cycles * 1000 // n)
+            row = summary(*alternate(("bare", "coupled"), cycles, a.block, f"scaling {n} spheres"))
+            row.update(n_spheres=n, cycles=cycles, bare_us_per_sphere_step=row["bare_ms_per_step"] * 1e3 / n,
+                       coupled_us_per_sphere_step=row["coupled_ms_per_step"] * 1e3 / n)
             out["scaling"][name] = row
-            print(f"scaling {name}: {row}", flush=True)
     try:
         out["quick_preset_wall_s"] = quick_preset_time()
     except (OSError, KeyError):
         out["quick_preset_wall_s"] = None
     results.write_json(os.path.join("results", "bench", "coupling.json"), out)
-    print(f"bare {med['bare']:.3f} ms/step, coupled {med['coupled']:.3f} (overhead {100 * out['overhead']:.1f} %), "
-          f"HydroForceEngine {med['hfe']:.3f} ({100 * out['hfe_overhead']:.1f} %); results/bench/coupling.json", flush=True)
+    print(f"bare {out['bare_ms_per_step']:.3f} ms/step, coupled {out['coupled_ms_per_step']:.3f} "
+          f"(overhead {100 * out['overhead']:.1f} %, paired {100 * out['overhead_paired']:.1f} %, "
+          f"engine timer {100 * out['engine_overhead']:.1f} %), HydroForceEngine {out['hfe_ms_per_step']:.3f} "
+          f"({100 * out['hfe_overhead']:.1f} %); results/bench/coupling.json", flush=True)
 
 
 if __name__ == "__main__":

@@ -38,7 +38,8 @@ def _norm(a):
 
 def displaced_mass(d, fluid):
     """chi m = rho_f pi d^3 / 6."""
-    return fluid.rho * np.pi * np.asarray(d, dtype=float) ** 3 / 6.0
+    d = np.asarray(d, dtype=float)
+    return fluid.rho * np.pi * d * d * d / 6.0
 
 
 def di_felice_factor(eps, re):
@@ -93,7 +94,8 @@ def magnus_lift(rel_vel, spin, vort, d, fluid):
 
 def viscous_torque(spin, vort, d, fluid):
     """Eq. 11: M_F = -pi mu d^3 (Omega - omega/2)."""
-    return -(np.pi * fluid.mu * np.asarray(d, dtype=float) ** 3)[..., None] * (spin - 0.5 * vort)
+    d = np.asarray(d, dtype=float)
+    return -(np.pi * fluid.mu * d * d * d)[..., None] * (spin - 0.5 * vort)
 
 
 def buoyancy(d, fluid, gravity):

@@ -1,6 +1,7 @@
 """Slice concentration from exact sphere-slice volumes, and slice sampling."""
 import numpy as np
 import pytest
+from scipy.integrate import quad
 
 from engines import concentration as C
 
@@ -17,6 +18,14 @@ def test_cap_volume_halves_and_clips():
     assert C.cap_volume(r, 0.0, r) == pytest.approx(2 / 3 * np.pi * r ** 3)
     assert C.cap_volume(r, -10.0, 10.0) == pytest.approx(4 / 3 * np.pi * r ** 3)
     assert C.cap_volume(r, 3.0, 4.0) == 0.0
+
+
+def test_cap_volume_is_the_integral_of_the_cross_sections():
+    r = 1.3
+    for a, b in ((-1.3, -0.2), (0.3, 1.0), (-0.7, 1.3), (-2.0, 0.4)):
+        lo, hi = max(a, -r), min(b, r)
+        expected = quad(lambda t: np.pi * (r * r - t * t), lo, hi)[0]
+        assert C.cap_volume(np.array([r]), np.array([a]), np.array([b]))[0] == pytest.approx(expected, rel=1e-13)
 
 
 def test_square_layer_concentration():
