@@ -1,0 +1,22 @@
+"""The committed yade-batch tables are the ones yade_scripts/tables.py generates, and parse."""
+import os
+
+import pytest
+
+from yade_scripts import tables
+
+
+@pytest.mark.parametrize("name", sorted(tables.generated()))
+def test_committed_table_is_current_and_parses(name):
+    path = os.path.join(tables.HERE, name)
+    with open(path) as f:
+        assert f.read() == tables.generated()[name], f"{name} is stale: run /usr/bin/python3 -m yade_scripts.tables"
+    rows = tables.read(path)
+    assert rows and all(len(r) == len(rows[0]) for r in rows)
+
+
+def test_cases_table_is_a_subset_of_the_study():
+    study = {r["description"]: r for r in tables.read(os.path.join(tables.HERE, "study.table"))}
+    cases = tables.read(os.path.join(tables.HERE, "cases.table"))
+    assert sorted(r["case"] for r in cases) == [1, 2, 3, 4, 5, 6]
+    assert all(study[r["description"]] == r for r in cases)
