@@ -182,13 +182,14 @@ def main(argv):
     a = p.parse_args(argv)
     if a.cycles < 1 or a.block < ITER_PERIOD or a.block % ITER_PERIOD:
         sys.exit(f"--cycles must be >= 1 and --block a positive multiple of {ITER_PERIOD}")
+    commit = results.git_commit()                   # the code that runs, whatever is edited meanwhile
     bed_dir = bed_folder("results", "quick", 5, 1)
     if not os.path.exists(os.path.join(bed_dir, "bed.json")):
         subprocess.check_call(["/usr/bin/python3", "-m", "yade_scripts.study", "beds", "--preset", "quick"])
     n = prepare(bed_dir, TILES["2k"])
     ms, engine_ms = alternate(VARIANTS, a.cycles, a.block, f"{n} spheres")
     out = dict(summary(ms, engine_ms), n_spheres=n, iter_period=ITER_PERIOD, block_steps=a.block, cycles=a.cycles,
-               all_ms_per_step=ms, machine=machine(), git_commit=results.git_commit())
+               all_ms_per_step=ms, machine=machine(), git_commit=commit)
     if not a.no_scaling:
         out["scaling"] = {}
         for name in ("1k", "4k", "16k"):
