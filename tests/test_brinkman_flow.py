@@ -12,7 +12,7 @@ from engines import coupling, units
 from tests import yade_env  # noqa: F401
 from tests.conftest import REPO
 from yade import O
-from yade_scripts import flow
+from yade_scripts import flow, scene
 from yade_scripts.presets import bed_folder, run_folder
 
 CASE = units.case(5)
@@ -22,7 +22,7 @@ def test_a_tabulated_eq9_gives_the_forces_of_eq9(smoke_study):
     bed = flow.load_bed(bed_folder(smoke_study.root, "smoke", 5, 1), CASE)
     flow.fix_bottom_row(bed, CASE.d)
     hydro = flow.install(CASE, bed, bed["surface_m"]["max"], 3.6, 50, ramp_t_plus=0.0)
-    O.run(60, True)
+    scene.advance(60)
     exact, _ = coupling.current().compute()
     z = np.linspace(bed["bottom_m"], hydro.surface, 20001)
     u, du = coupling.prescribed(hydro, z)

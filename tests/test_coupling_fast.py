@@ -4,7 +4,7 @@ import numpy as np
 from engines import concentration, coupling, forces, profile, units
 from tests import yade_env  # noqa: F401
 from yade import O
-from yade_scripts import flow
+from yade_scripts import flow, scene
 from yade_scripts.presets import bed_folder
 
 CASE = units.case(5)
@@ -34,7 +34,7 @@ def test_fast_refresh_equals_straightforward_refresh_on_a_moving_bed(smoke_study
     bed = flow.load_bed(bed_folder(smoke_study.root, "smoke", 5, 1), CASE)
     flow.fix_bottom_row(bed, CASE.d)
     flow.install(CASE, bed, bed["surface_m"]["max"], 3.6, 50, ramp_t_plus=2.0)
-    O.run(2500, True)                                   # the top of the bed is moving now
+    scene.advance(2500)                                   # the top of the bed is moving now
     c = coupling.current()
     c.refresh()
     applied_f = np.array([[O.forces.permF(i)[k] for k in range(3)] for i in c.ids])

@@ -9,7 +9,7 @@ from analysis import results
 from engines import coupling, measures, units
 from tests import yade_env  # noqa: F401  (YADE importable)
 from yade import O
-from yade_scripts import flow
+from yade_scripts import flow, scene
 from yade_scripts.presets import bed_folder, run_folder
 
 REFERENCE = os.path.join(os.path.dirname(__file__), "reference", "smoke.json")
@@ -79,7 +79,7 @@ def test_with_the_flow_off_the_top_layer_stays_at_rest(smoke):
     top = [b for b in O.bodies if b.dynamic and b.state.pos[2] > surface - 2 * CASE.d]
     assert top and hydro.shear_rate > 0
     for _ in range(5):
-        O.run(int(0.4 * CASE.time / O.dt), True)
+        scene.advance(int(0.4 * CASE.time / O.dt))
         mean = np.mean([abs(b.state.vel[0]) for b in top]) / CASE.u_star
         assert mean < AT_REST_U_STAR
 

@@ -57,7 +57,7 @@ def test_drag_equals_hydroforceengine_to_1e_9():
     centres = concentration.slice_centres(params.slice_z0, DZ, n)
     u = profile.fluid_velocity(centres, params.surface, params.shear_rate, params.penetration)
     hfe.vxFluid = [0.0] + u.tolist()                # HydroForceEngine: cell j reads entry j + 1
-    O.run(1, True)
+    scene.advance(1)
     theirs = np.array([[O.forces.f(i)[k] for k in range(3)] for i in ours.ids])
     rel = np.linalg.norm(theirs - force, axis=1) / np.linalg.norm(theirs, axis=1)
     assert rel.max() < 1e-9
@@ -115,7 +115,7 @@ def test_hfe_average_profile_mirrors_each_sphere_about_its_slice_centre():
 
 def test_fixed_spheres_get_no_fluid_force():
     loose_bed()
-    O.run(1, True)
+    scene.advance(1)
     ids = coupling.current().ids
     fixed = [b.id for b in O.bodies if not b.dynamic]
     assert fixed and not set(fixed) & set(ids)

@@ -10,6 +10,7 @@ from scipy.optimize import brentq
 
 from tests import yade_env as Y
 from yade import O
+from yade_scripts import scene
 
 from engines import forces
 
@@ -27,7 +28,7 @@ def terminal_velocity(law):
 @pytest.mark.parametrize("law", ["difelice", "hfe"])
 def test_sphere_in_still_fluid_reaches_terminal_velocity(law):
     sid = Y.single_sphere(Y.hydro_params(drag_law=law))
-    O.run(int(0.08 / O.dt), True)          # ~20 drag response times
+    scene.advance(int(0.08 / O.dt))          # ~20 drag response times
     v = Y.vector(O.bodies[sid].state.vel)
     expected = terminal_velocity(law)
     assert -v[2] == pytest.approx(expected, rel=0.01)
@@ -39,7 +40,7 @@ def spin_decay_time(iter_period):
     O.bodies[sid].state.angVel = (0.0, 100.0, 0.0)
     t, w = [], []
     for _ in range(30):
-        O.run(10 * iter_period, True)
+        scene.advance(10 * iter_period)
         t.append(O.time); w.append(O.bodies[sid].state.angVel[1])
     return -1.0 / np.polyfit(t, np.log(w), 1)[0], iter_period * O.dt
 
@@ -60,10 +61,10 @@ def test_sphere_held_in_uniform_flow_then_released_reaches_the_fluid_velocity():
     params = Y.hydro_params(shear_rate=0.01, penetration=1.0, surface=1e-5, lift=False, gravity=[0.0, 0.0, 0.0])
     sid = Y.single_sphere(params, gravity=0.0)
     O.bodies[sid].state.blockedDOFs = "xyz"
-    O.run(500, True)
+    scene.advance(500)
     assert O.bodies[sid].state.vel[0] == 0.0
     O.bodies[sid].state.blockedDOFs = ""
-    O.run(int(0.1 / O.dt), True)
+    scene.advance(int(0.1 / O.dt))
     u = 0.01 * np.exp(-1e-5)
     assert O.bodies[sid].state.vel[0] == pytest.approx(u, rel=1e-3)
 
@@ -73,7 +74,7 @@ def test_sphere_held_in_shear_profile_feels_saffman_lift():
     params = Y.hydro_params(surface=Y.D / 2, shear_rate=Y.SHEAR, penetration=p_plus * Y.CASE.length, lift=True)
     sid = Y.single_sphere(params, pos=(0.05, 0.05, 0.0))
     O.bodies[sid].state.blockedDOFs = "xyz"          # held in place, free to spin up to omega/2
-    O.run(int(30 * TAU_SPIN / O.dt), True)
+    scene.advance(int(30 * TAU_SPIN / O.dt))
     y = -Y.D / 2
     u = Y.SHEAR * params.penetration * np.exp(y / params.penetration)
     shear = Y.SHEAR * np.exp(y / params.penetration)
@@ -100,10 +101,10 @@ print(json.dumps([O.bodies[0].state.pos[2], O.bodies[0].state.vel[2]]))
 
 def test_coupling_survives_save_and_load_into_a_fresh_process(tmp_path):
     Y.single_sphere(Y.hydro_params())
-    O.run(1000, True)                       # a multiple of iter_period: the next step refreshes
+    scene.advance(1000)                       # a multiple of iter_period: the next step refreshes
     path = str(tmp_path / "scene.yade.gz")
     O.save(path)
-    O.run(2000, True)
+    scene.advance(2000)
     here = (O.bodies[0].state.pos[2], O.bodies[0].state.vel[2])
     repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     out = subprocess.run([sys.executable, "-c", RESUME.format(repo=repo, path=path, steps=2000)],
@@ -116,7 +117,7 @@ def test_coupling_survives_save_and_load_into_a_fresh_process(tmp_path):
 def test_coupling_rebuilds_after_an_in_process_load(tmp_path):
     from engines import coupling
     Y.single_sphere(Y.hydro_params())
-    O.run(100, True)
+    scene.advance(100)
     before = coupling.current()
     path = str(tmp_path / "s.yade.gz")
     O.save(path); O.load(path)

@@ -92,7 +92,7 @@ def settle(case, args):
     chunk = max(1, int(round(CHECK_T_PLUS * case.time / O.dt)))
     start = time.time()
     while True:
-        O.run(chunk, True)
+        scene.advance(chunk)
         speeds = scene.free_speeds() / case.u_star
         t_plus = O.time / case.time
         done = speeds.mean() < args.rest_mean and speeds.max() < args.rest_max

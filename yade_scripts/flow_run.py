@@ -100,7 +100,7 @@ def main():
     per_checkpoint = max(1, int(round(P.checkpoint_t_plus / SAMPLE_T_PLUS)))
     status, began = "complete", time.time()
     for k in range(done + 1, n_samples + 1):
-        O.run(steps_per_sample, True)
+        scene.advance(steps_per_sample)
         t_plus = (O.time - meta["flow_start_s"]) / case.time
         ramp = float(profile.ramp(t_plus, P.ramp_t_plus, P.ramp_shape))
         row = recorder.sample(t_plus, ramp, k > (1 - AVERAGE_FRACTION) * n_samples)

@@ -53,6 +53,16 @@ def engines(hydro_runner, damping=0.0, gravity=units.GRAVITY):
     ) if e is not None]
 
 
+def advance(steps):
+    """Run ``steps`` DEM steps in this thread; bit for bit what O.run(steps, True) does.
+
+    O.run(n, True) returns only at the next of its 40 ms polls, idle time that was ~20 % of a
+    smoke run and 2-4 % of a quick run (5000 smoke-bed steps: 1.02 s here against 1.27 s)."""
+    step = O.step
+    for _ in range(int(steps)):
+        step()
+
+
 def periodic_cell(length, width, height):
     """A periodic box; set after any SpherePack.toSimulation, which resets it."""
     O.periodic = True
