@@ -56,8 +56,9 @@ def engines(hydro_runner, damping=0.0, gravity=units.GRAVITY):
 def advance(steps):
     """Run ``steps`` DEM steps in this thread; bit for bit what O.run(steps, True) does.
 
-    O.run(n, True) returns only at the next of its 40 ms polls, idle time that was ~20 % of a
-    smoke run and 2-4 % of a quick run (5000 smoke-bed steps: 1.02 s here against 1.27 s)."""
+    O.run(n, True) returns only at the next of its 40 ms polls: 5000 smoke-bed steps in chunks
+    of 500 took 1.27 s that way against 1.02 s here; for a quick run's 0.1 t+ chunks (~0.55 s)
+    the ~20 ms mean wait is ~4 %."""
     step = O.step
     for _ in range(int(steps)):
         step()
