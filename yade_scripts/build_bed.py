@@ -122,7 +122,7 @@ def describe(case, meta):
 
 def main(argv):
     args = parse(argv)
-    wall = time.time()
+    wall, commit = time.time(), results.git_commit()      # the code that builds, whatever is edited meanwhile
     case, pre, meta = build(args)
     t_plus, mean, peak, done = settle(case, args)
     if not done:
@@ -131,7 +131,7 @@ def main(argv):
     meta.update(case=case.record(), preset=pre.record(), seed=args.seed, medium=args.medium,
                 settle=dict(t_plus=t_plus, steps=O.iter, mean_speed_u_star=mean, max_speed_u_star=peak,
                             criterion=f"mean |v| < {args.rest_mean} u* and max |v| < {args.rest_max} u*"),
-                yade_version=scene.VERSION, git_commit=results.git_commit(),
+                yade_version=scene.VERSION, git_commit=commit,
                 wall_time_s=time.time() - wall, threads=O.numThreads)
     os.makedirs(args.out, exist_ok=True)
     tmp = os.path.join(args.out, ".tmp-bed.yade.gz")
