@@ -15,8 +15,9 @@ def test_committed_table_is_current_and_parses(name):
     assert rows and all(len(r) == len(rows[0]) for r in rows)
 
 
-def test_cases_table_is_a_subset_of_the_study():
+@pytest.mark.parametrize("name, cases", [("cases.table", [1, 2, 3, 4, 5, 6]), ("collapse.table", [2] * 6 + [4] * 6)])
+def test_subsets_of_the_study_are_its_own_lines(name, cases):
     study = {r["description"]: r for r in tables.read(os.path.join(tables.HERE, "study.table"))}
-    cases = tables.read(os.path.join(tables.HERE, "cases.table"))
-    assert sorted(r["case"] for r in cases) == [1, 2, 3, 4, 5, 6]
-    assert all(study[r["description"]] == r for r in cases)
+    subset = tables.read(os.path.join(tables.HERE, name))
+    assert sorted(r["case"] for r in subset) == cases
+    assert all(study[r["description"]] == r for r in subset)
