@@ -33,7 +33,6 @@ TAG = "hydro"
 COMMAND = "import engines.coupling as _hc; _hc.refresh()"
 FLOOR_BIT, LID_BIT = 2, 4                        # Body.mask bits marking floor and lid spheres
 MASK_BED, MASK_FLOOR, MASK_LID = 1, 1 | FLOOR_BIT, 1 | LID_BIT   # all share bit 1, so all collide
-_VEL, _SPIN, _COMPONENTS = attrgetter("vel"), attrgetter("angVel"), Vector3.__getinitargs__
 
 
 @dataclass
@@ -109,17 +108,12 @@ class Coupling:
     def read_states(self):
         """(z, vel, spin) of the free spheres as arrays: (N,), (N, 3), (N, 3).
 
-        Heights come in one C++ call for every body. Velocities and spins are unpacked by
-        Vector3.__getinitargs__ inside map(), with no Python-level loop: 0.7 us a vector,
-        against 1.7 us a sphere for indexing and 8 us for iterating a Vector3."""
+        Heights come in one C++ call for every body; velocities and spins through vectors()."""
         if self.all_ids_in_order:
             z = np.asarray(coordsAndDisplacements(2)[0])[self.index]
         else:
             z = np.array([s.pos[2] for s in self.states])
-        n = 3 * len(self.states)
-        vel, spin = (np.fromiter(chain.from_iterable(map(_COMPONENTS, map(attribute, self.states))), float, n)
-                     .reshape(-1, 3) for attribute in (_VEL, _SPIN))
-        return z, vel, spin
+        return z, vectors(self.states, "vel"), vectors(self.states, "angVel")
 
     def ramp_factor(self):
         p = self.params
@@ -157,6 +151,15 @@ class Coupling:
             for s, u in zip(self.lid, u_lid[:, 0].tolist()):
                 s.vel = (u, 0.0, 0.0)
             self.lid_factor = factor
+
+
+def vectors(states, attribute):
+    """(N, 3) array of one Vector3 attribute of N states.
+
+    Unpacked by Vector3.__getinitargs__ inside map(), with no Python-level loop: 0.7 us a
+    vector, against 0.9 us for indexing it three times and 8 us for iterating it."""
+    flat = chain.from_iterable(map(Vector3.__getinitargs__, map(attrgetter(attribute), states)))
+    return np.fromiter(flat, float, 3 * len(states)).reshape(-1, 3)
 
 
 def prescribed(params, z):
