@@ -51,14 +51,15 @@ def claim_vt_at_36(runs):
 
 
 def claim_decades(runs):
+    """Decades of v_t+ a case spans over the P+ where every bed's motion is resolved."""
     spans = []
     for case in sorted({r.case for r in runs}):
-        v = np.array([np.mean([s.value for s in st]) for st in by_point(runs, case).values()])
-        v = v[v > 0]
+        v = np.array([np.mean([s.value for s in st]) for st in by_point(runs, case).values()
+                      if all(s.resolved for s in st)])
         if v.size >= 2:
             spans.append((case, np.log10(v.max() / v.min())))
     if not spans:
-        return "no case with two positive steady values", "not testable"
+        return "no case with resolved motion at two P+", "not testable"
     text = ", ".join(f"case {c}: {s:.1f}" for c, s in spans)
     return text, "agrees" if all(abs(s - reference.DECADES) <= 1 for _, s in spans) else "differs"
 

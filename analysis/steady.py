@@ -7,9 +7,10 @@ equal blocks of the window (blocks, because successive samples are correlated).
 Initial value: the mean of |v_t+| over t+ <= 1, when the ramp is below 1 % of the flow:
 the settling residual the paper mentions. The trend is "rising" when the steady value is
 above the initial value, "falling" otherwise (the paper's solid and dashed lines in Fig. 3).
-A steady value is "resolved" motion when it exceeds RESOLVED_SIGMA standard errors; a
-locked bed gives values at the noise level (1e-8 u* and below, of either sign), which a
-power-law fit must not use.
+A steady value is "resolved" motion when it exceeds RESOLVED_SIGMA standard errors and the
+initial value. A locked bed gives values at the noise level (1e-8 u* and below, of either
+sign), or a steady creep far below its settling residual (2.8e-12 u* with a standard error of
+5e-13 in one study run, against 3e-6 at the start), which a power-law fit must not use.
 """
 from dataclasses import dataclass
 
@@ -22,7 +23,7 @@ RESOLVED_SIGMA = 2.0
 WINDOW_TEXT = ("steady value = mean of v_t+ over the last third of the run, never before the ramp ends; "
                "spread = its standard deviation there; stderr = standard error of the means of four blocks "
                "of that window; initial value = mean |v_t+| over t+ <= 1; trend rising/falling = steady value "
-               "above/below the initial value; resolved = steady value above 2 stderr")
+               "above/below the initial value; resolved = steady value above 2 stderr and rising")
 
 
 @dataclass(frozen=True)
@@ -39,7 +40,7 @@ class Steady:
 
     @property
     def resolved(self):
-        return self.value > RESOLVED_SIGMA * self.stderr
+        return self.value > RESOLVED_SIGMA * self.stderr and self.trend == "rising"
 
 
 def window_start(t, ramp_t_plus):

@@ -38,6 +38,17 @@ def test_steady_value_of_a_relaxing_signal():
     assert falling.trend == "falling"
 
 
+def test_motion_is_resolved_only_above_its_noise_and_its_settling_residual():
+    t = np.arange(0, 60.01, 0.1)
+    creep = np.where(t <= 1, 3e-6, 2.8e-12 * (1 + 1e-3 * np.sin(t)))   # a locked bed's steady creep
+    s = steady.steady(t, creep, ramp_t_plus=20)
+    assert s.value > 2 * s.stderr and s.trend == "falling" and not s.resolved
+    moving = steady.steady(t, np.where(t <= 1, 3e-6, 0.5 + 1e-3 * np.sin(t)), ramp_t_plus=20)
+    assert moving.resolved
+    noise = steady.steady(t, 1e-9 * np.random.default_rng(3).normal(size=t.size), ramp_t_plus=20)
+    assert not noise.resolved
+
+
 def test_steady_window_never_starts_inside_the_ramp():
     t = np.arange(0, 24.01, 0.1)
     assert steady.steady(t, np.ones_like(t), ramp_t_plus=20).start == pytest.approx(20.0)
@@ -141,3 +152,15 @@ def test_sensitivity_ratios_against_the_base_run(tmp_path):
     assert "| lift0 | 3.6 |" in text and "| no |" in text.replace(" (not resolved)", "")
     assert sensitivity.main(["--table", str(table), "--results", root]) == 0
     assert (tmp_path / "sensitivity" / "fig_sensitivity.png").exists()
+
+
+def test_decades_span_only_resolved_motion(tmp_path):
+    # a locked run (constant settling residual, no rise) must not stretch the span
+    root = str(tmp_path)
+    for p in (1.4, 3.6, 7.1):
+        synthetic.write_run(root, "d", 5, p, 5e-3 * p ** 3, seed=int(10 * p))
+    synthetic.write_run(root, "d", 5, 0.71, 0.0)
+    runs, _ = stored.load(os.path.join(root, "d"))
+    from analysis import report
+    text, _ = report.claim_decades(runs)
+    assert text == f"case 5: {3 * np.log10(7.1 / 1.4):.1f}"
