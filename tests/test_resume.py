@@ -32,7 +32,8 @@ def start(root, table):
 
 
 def kill_after_a_checkpoint(root, table, rng):
-    """Start the run, wait for a checkpoint past t+ = 0, SIGKILL it at a random moment after."""
+    """Start the run, wait for a checkpoint past t+ = 0, SIGKILL it at a random moment after;
+    True if the kill landed while the run was still running (not after it had completed)."""
     proc = start(root, table)
     folder = os.path.join(run_folder(root, "smoke", "resume"), "checkpoints")
     deadline = time.time() + 120
@@ -40,9 +41,11 @@ def kill_after_a_checkpoint(root, table, rng):
         if os.path.isdir(folder) and any(d.isdigit() and int(d) > 0 for d in os.listdir(folder)):
             break
         time.sleep(0.02)
-    time.sleep(rng.uniform(0.0, 0.6))
+    time.sleep(rng.uniform(0.0, 0.25))          # the rest of the 1.5 t+ takes about 0.6 s here
     proc.send_signal(signal.SIGKILL)
-    return proc.wait()
+    killed = proc.wait() == -signal.SIGKILL
+    meta = os.path.join(run_folder(root, "smoke", "resume"), "meta.json")
+    return killed and os.path.exists(meta) and results.read_json(meta)["status"] == "running"
 
 
 def finish(root, table):
@@ -69,8 +72,8 @@ def test_killed_and_resumed_run_equals_an_uninterrupted_one(smoke_study, uninter
     rng = random.Random(seed)
     root = str(tmp_path)
     table = prepared(smoke_study, root)
-    codes = [kill_after_a_checkpoint(root, table, rng) for _ in range(kills)]
-    assert any(c == -signal.SIGKILL for c in codes), f"never killed mid-run (seed {seed})"
+    mid_run = [kill_after_a_checkpoint(root, table, rng) for _ in range(kills)]
+    assert any(mid_run), f"never killed mid-run (seed {seed})"
     finish(root, table)
     series, state = outputs(root)
     expected_series, expected_state = uninterrupted
@@ -79,7 +82,7 @@ def test_killed_and_resumed_run_equals_an_uninterrupted_one(smoke_study, uninter
         assert np.array_equal(state[key], value), f"{key} differs (kill seed {seed})"
     meta = results.read_json(os.path.join(run_folder(root, "smoke", "resume"), "meta.json"))
     # a kill can land before the restarted process resumes (while YADE imports): at most one per kill
-    assert 1 <= meta["resumed"] <= sum(c == -signal.SIGKILL for c in codes) and meta["wall_time_s"] > 0
+    assert 1 <= meta["resumed"] <= sum(mid_run) and meta["wall_time_s"] > 0
     rows = series.strip().splitlines()[1:]
     t = [float(r.split(",")[0]) for r in rows]
     assert len(t) == 16 and np.all(np.diff(t) > 0)            # no duplicated or missing row
