@@ -30,7 +30,8 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))
 from yade_scripts import flow, scene  # noqa: E402  (imports YADE)
-from yade_scripts.presets import bed_folder  # noqa: E402
+from yade_scripts import tables  # noqa: E402
+from yade_scripts.presets import PRESETS, bed_folder, run_folder  # noqa: E402
 from yade import O, HydroForceEngine, utils  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -85,7 +86,7 @@ def prepare(bed_dir, tiles):
     surface = bed["surface_m"]["max"]
     hydro = flow.hydro_params(CASE, bed, surface, P_PLUS, ramp_t_plus=0.0)
     O.engines = scene.engines(coupling.runner(hydro, ITER_PERIOD))
-    O.run(1, True)                                      # the first refresh: the coupling and its phi
+    scene.advance(1)                                    # the first refresh: the coupling and its phi
     O.engines = O.engines[:-1] + [hydro_force_engine(hydro, bed, coupling.current(), surface), O.engines[-1]]
     return sum(1 for b in O.bodies if b.mask == coupling.MASK_BED)
 
@@ -160,10 +161,11 @@ def summary(ms, engine_ms):
 
 
 def quick_preset_time(root="results"):
-    """The quick preset's wall time here: its bed, and its six runs two at a time."""
+    """The quick preset's wall time here: its bed, and its six runs two at a time (the runs
+    of other seeds, which the ensemble table puts in the same folder, are not the preset's)."""
     bed = results.read_json(os.path.join(bed_folder(root, "quick", 5, 1), "bed.json"))
-    runs = [results.read_json(os.path.join(root, "quick", "runs", d, "meta.json"))["wall_time_s"]
-            for d in sorted(os.listdir(os.path.join(root, "quick", "runs")))]
+    runs = [results.read_json(os.path.join(run_folder(root, "quick", r["description"]), "meta.json"))["wall_time_s"]
+            for r in tables.read(os.path.join(tables.HERE, PRESETS["quick"].table))]
     return dict(bed_s=bed["wall_time_s"], runs_s=sum(runs), runs_two_at_a_time_s=sum(runs) / 2,
                 total_estimate_s=bed["wall_time_s"] + sum(runs) / 2)
 
