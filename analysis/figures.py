@@ -67,7 +67,8 @@ def fig4(runs):
         line = ax.errorbar(p[ok], v[ok], yerr=np.minimum(err[ok], 0.999 * v[ok]), fmt=marker(case), ms=5, capsize=2,
                            lw=0.8, label=f"Case {case} (d+ = {d_plus:.1f}, {beds} bed{'s' if beds > 1 else ''})")
         bound = np.array([max(abs(s.value) + 2 * s.stderr for s in st) for st in points.values()])
-        ax.plot(p[~ok], bound[~ok], marker(case), mfc="none", color=line[0].get_color(), ms=5)
+        # open circles in the case's colour: Table 1's + and x symbols have no face to leave open
+        ax.plot(p[~ok], bound[~ok], "o", mfc="none", color=line[0].get_color(), ms=5)
         for pp, st in points.items():
             p_fit += [pp] * sum(s.resolved for s in st)
             v_fit += [s.value for s in st if s.resolved]
