@@ -15,7 +15,8 @@ finite-size term of a quantity set by fluctuations of N ~ A grains. The paper's 
 value there and at A -> infinity come with 95 % intervals from the fit's covariance, scaled
 up by the reduced chi-square where the areas scatter more than their sigmas (Birge ratio). With the depth presets
 (depth12, depth32: the 20 x 12 d cell 12 d and 14.5 d deep) it also tabulates v_t+ against
-bed depth at each P+. Writes results/convergence/convergence.md and fig_convergence.png|pdf.
+bed depth at each P+, and (analysis/contacts.py) v_t+ on beds of other contacts against the
+default bed's. Writes results/convergence/convergence.md, fig_convergence and fig_contacts (png|pdf).
 """
 import argparse
 import os
@@ -25,7 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from analysis import figures, layout, reference, results, runs as stored
+from analysis import contacts, figures, layout, reference, results, runs as stored
 from analysis.style import plt, save
 
 CELL_PRESETS = ("quick", "cell20", "cell40", "cell80")
@@ -134,8 +135,11 @@ def main(argv):
         if not isinstance(result, str):
             xs = np.linspace(0, areas.min() ** -0.5, 20)
             fig[1].plot(xs, result.v_inf + result.b * xs, "-", lw=0.8, color=line[0].get_color())
-    if not found:
-        print(f"error: no Case 5 run of {', '.join(CELL_PRESETS)} under {a.results}", file=sys.stderr)
+    folder = os.path.join(a.results, "convergence")
+    os.makedirs(folder, exist_ok=True)
+    text.append(contacts.section(a.results, folder))
+    if not found and not text[-1]:
+        print(f"error: no Case 5 run of {', '.join(CELL_PRESETS + ('contacts',))} under {a.results}", file=sys.stderr)
         return 1
     ax = fig[1]
     ax.axvline(reference.paper_area(d_plus) ** -0.5, color="0.5", lw=0.6, ls=":", label="the paper's domain")
@@ -143,8 +147,6 @@ def main(argv):
     ax.set_ylabel(r"steady $v_{t,+}$")
     ax.legend(fontsize=6)
     fig[0].tight_layout()
-    folder = os.path.join(a.results, "convergence")
-    os.makedirs(folder, exist_ok=True)
     results.atomic_write(os.path.join(folder, "convergence.md"), "\n".join(text) + "\n")
     save(fig[0], folder, "fig_convergence")
     print(f"convergence -> {folder}")

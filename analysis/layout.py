@@ -62,6 +62,8 @@ PRESETS = {p.name: p for p in (
     Preset("depth32", "d", 20.0, 12.0, 14.5, 30.0, "convergence.table"),
     # the Shields sweep (issue 15): the quick cell, a bed for every friction velocity
     Preset("shields", "d", 10.0, 6.0, 6.0, 30.0, "shields.table"),
+    # contact parameters (issue 12): the quick cell, its seed-1 bed and beds derived from it with other contacts
+    Preset("contacts", "d", 10.0, 6.0, 6.0, 30.0, "contacts.table"),
 )}
 
 
@@ -76,10 +78,11 @@ TABLES = os.path.join(REPO, "yade_scripts")        # the yade-batch tables
 REFERENCE = os.path.join(REPO, "reference")        # committed compact results, in the results layout
 
 
-def bed_folder(root, preset_name, case, seed, u_star=0.0):
+def bed_folder(root, preset_name, case, seed, u_star=0.0, contacts=None):
     """Where the bed of (case, seed) of a preset is kept, built once and reused; a friction
-    velocity other than the case's (m/s, the Shields sweep) has beds of its own."""
-    tag = f"_ustar{u_star:g}" if u_star else ""
+    velocity other than the case's (m/s, the Shields sweep) and contacts other than the default
+    (an engines.contacts.Contacts, issue 12) have beds of their own."""
+    tag = (f"_ustar{u_star:g}" if u_star else "") + (contacts.label() if contacts is not None else "")
     return os.path.join(root, preset_name, "beds", f"case{case}{tag}_seed{seed}")
 
 

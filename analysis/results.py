@@ -39,14 +39,14 @@ def atomic_write(path, text):
         raise
 
 
-def hold_lock(folder):
+def hold_lock(folder, wait=False):
     """An exclusive lock on folder/.lock for as long as the returned file stays open (the
-    process's life), or None if another process holds it. Released by the kernel however the
-    holder ends, so a killed run never leaves a stale lock."""
+    process's life), or None if another process holds it (with ``wait``: once it lets go).
+    Released by the kernel however the holder ends, so a killed run never leaves a stale lock."""
     os.makedirs(folder, exist_ok=True)
     f = open(os.path.join(folder, ".lock"), "a")
     try:
-        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        fcntl.flock(f, fcntl.LOCK_EX | (0 if wait else fcntl.LOCK_NB))
     except BlockingIOError:
         f.close()
         return None

@@ -59,7 +59,7 @@ def markdown(out, missing):
     return "\n".join(lines) + "\n"
 
 
-def figure(out):
+def figure(out, title="Case 5 sensitivity (grey: within a factor 2)"):
     fig, ax = plt.subplots(figsize=(4.8, 3.0))
     names = list(dict.fromkeys(r["variant"] for r in out))
     for k, p in enumerate(sorted({r["p_plus"] for r in out})):
@@ -70,7 +70,7 @@ def figure(out):
     ax.axhline(1, color="0.5", lw=0.6)
     ax.set_xticks(range(len(names)), names, rotation=30)
     ax.set_ylabel(r"steady $v_{t,+}$ / base run's")
-    ax.set_title("Case 5 sensitivity (grey: within a factor 2)", fontsize=8)
+    ax.set_title(title, fontsize=8)
     ax.legend(fontsize=6)
     fig.tight_layout()
     return fig

@@ -65,3 +65,37 @@ def test_damped_settling_ends_undamped_across_checkpoint_reloads(tmp_path):
              "print([e.damping for e in O.engines if e.label == 'newton'][0])")
     damping = subprocess.run([PYTHON, "-c", probe], cwd=REPO, capture_output=True, text=True, timeout=120)
     assert float(damping.stdout.strip().splitlines()[-1]) == 0.0, damping.stderr[-2000:]
+
+
+def test_a_derived_bed_is_its_base_with_other_contacts(one_go, tmp_path):
+    """--from builds the missing base first (the same bed as one built alone), then stiffens it
+    in place: 8 times the modulus on a step sqrt(8) shorter; under the same weights Hertz
+    overlaps shrink as E^(-2/3); the same grains keep their surface."""
+    base, out = tmp_path / "base", tmp_path / "E8_mu0.3"
+    done = build(out, "--checkpoint-t-plus", "2", "--young-factor", "8", "--friction", "0.3", "--from", str(base))
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert record(base) == record(one_go)
+    old, new = results.read_json(str(base / "bed.json")), results.read_json(str(out / "bed.json"))
+    assert (new["young_factor"], new["friction"], new["restitution"]) == (8.0, 0.3, 0.65)
+    assert new["dt_plus"] == pytest.approx(old["dt_plus"] / 8 ** 0.5, rel=1e-12)
+    assert new["young_pa"] == pytest.approx(8 * old["young_pa"], rel=1e-12)
+    assert new["derived_from"]["folder"] == str(base) and new["status"] == "settled"
+    assert new["max_relative_overlap"] / old["max_relative_overlap"] == pytest.approx(8 ** (-2 / 3), rel=0.25)
+    assert abs(new["surface_m"]["max"] - old["surface_m"]["max"]) < 0.05 * new["case"]["d"]
+    probe = ("import sys, math; sys.path.insert(0, '.'); from yade_scripts import scene; from yade import O; "
+             f"O.load({str(out / 'bed.yade.gz')!r}); g = [m for m in O.materials if m.label == 'grain'][0]; "
+             "print(math.tan(g.frictionAngle), g.young, O.dt)")
+    shown = subprocess.run([PYTHON, "-c", probe], cwd=REPO, capture_output=True, text=True, timeout=120)
+    mu, young, dt = map(float, shown.stdout.strip().splitlines()[-1].split())
+    assert mu == pytest.approx(0.3, rel=1e-12) and young == pytest.approx(new["young_pa"], rel=1e-12)
+    assert dt == pytest.approx(new["dt_s"], rel=1e-12)
+
+
+def test_a_derived_bed_needs_other_contacts_and_its_own_base(one_go, tmp_path):
+    same = build(tmp_path / "x", "--from", str(one_go))
+    assert same.returncode == 2 and same.stderr.strip().splitlines()[-1].startswith("error: from: a bed derived")
+    other = subprocess.run([PYTHON, "yade_scripts/build_bed.py", "--preset", "smoke", "--case", "5", "--seed", "4",
+                            "--out", str(tmp_path / "y"), "--friction", "0.3", "--from", str(one_go)],
+                           cwd=REPO, capture_output=True, text=True, timeout=600)
+    assert other.returncode != 0 and "from: " in other.stderr and "not of (preset, case, u*, seed" in other.stderr
+    assert not (tmp_path / "y" / "bed.json").exists()

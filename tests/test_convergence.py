@@ -55,3 +55,20 @@ def test_depth_runs_are_tabulated_against_the_deepest_bed(tmp_path):
     text = open(tmp_path / "convergence" / "convergence.md").read()
     row = next(line for line in text.splitlines() if line.startswith("| cell20 |"))
     assert row.endswith(f"| {pts[0][2] / pts[2][2]:.3g} |") and "Bed depth, 20 x 12 d cell, P+ = 3.6" in text
+
+
+def test_contact_variants_are_tabulated_against_the_default_bed_with_intervals(tmp_path):
+    """contacts.table's runs: each variant over the default bed's run at its P+; no cell run needed."""
+    root = str(tmp_path)
+    base = {3.6: 1.2, 1.4: 0.05}
+    for p, v in base.items():
+        synthetic.write_run(root, "contacts", 5, p, v, name=f"contacts_base_case5_P{p:g}_seed1", noise=0.02, seed=1)
+        synthetic.write_run(root, "contacts", 5, p, 0.5 * v, name=f"contacts_E100_case5_P{p:g}_seed1", noise=0.02, seed=2)
+    assert convergence.main(["--results", root]) == 0
+    text = open(tmp_path / "convergence" / "convergence.md").read()
+    rows = [line.split(" | ") for line in text.splitlines() if line.startswith("| E100 |")]
+    assert len(rows) == 2 and "contacts_E1000_case5_P3.6_seed1 (no results)" in text
+    for row in rows:
+        ratio, half = (float(x) for x in row[4].split(" +- "))
+        assert abs(ratio - 0.5) < 0.02 and 0 < half < 0.05
+    assert (tmp_path / "convergence" / "fig_contacts.png").exists()

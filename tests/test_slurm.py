@@ -60,7 +60,7 @@ def test_runs_requeued_or_warned_while_running_end_as_a_run_never_stopped(slurm,
     open(table, "w").write(LONG)
     out = submit(slurm, root, table=table)
     assert out.returncode == 0, out.stdout + out.stderr
-    array = job_ids(root)["runs-smoke-case5-seed1"]
+    array = job_ids(root)["runs-smoke-case5_seed1"]
     tasks = {"requeued": f"{array}_1", "warned": f"{array}_2"}
     wait_for_checkpoint(root, "requeued")
     assert slurm.run(["scontrol", "requeue", tasks["requeued"]]).returncode == 0        # killed, put back
@@ -73,7 +73,7 @@ def test_runs_requeued_or_warned_while_running_end_as_a_run_never_stopped(slurm,
             slurm.run(["scontrol", "update", f"JobId={task}", "StartTime=now"])
         time.sleep(0.5)
     slurm.wait_idle(job_ids(root)["analysis"])
-    logs = {n: open(os.path.join(root, "smoke", "slurm", f"runs-smoke-case5-seed1-{array}_{k}.out")).read()
+    logs = {n: open(os.path.join(root, "smoke", "slurm", f"runs-smoke-case5_seed1-{array}_{k}.out")).read()
             for k, n in ((1, "requeued"), (2, "warned"))}
     assert "stopping at the next checkpoint" in logs["warned"] and "requeueing job" in logs["warned"]
     straight = outputs(root, "straight")
@@ -100,8 +100,8 @@ def test_dry_run_prints_every_job_and_submits_nothing(slurm, tmp_path):
     root = str(tmp_path / "results")
     out = submit(slurm, root, "--dry-run", "--time", "00:20:00", "--threads", "2", "--partition", "debug")
     assert out.returncode == 0, out.stderr
-    for expected in ("--job-name=yergey-beds", "--job-name=yergey-runs-smoke-case5-seed1", "--job-name=yergey-analysis",
-                     "--dependency=afterok:<beds>_0", "--dependency=afterany:<runs-smoke-case5-seed1>",
+    for expected in ("--job-name=yergey-beds", "--job-name=yergey-runs-smoke-case5_seed1", "--job-name=yergey-analysis",
+                     "--dependency=afterok:<beds>_0", "--dependency=afterany:<runs-smoke-case5_seed1>",
                      "--signal=B:USR1@", "--requeue", "--time=00:20:00", "--cpus-per-task=2", "--partition=debug",
                      "tools/yade-job --threads=2", "yade_scripts/flow_run.py"):
         assert expected in out.stdout, expected

@@ -135,3 +135,23 @@ def test_a_run_another_process_holds_is_not_started_twice(results_root, tmp_path
     assert tree_digest(results_root) == before
     held.close()
     assert results.hold_lock(folder) is not None            # released with its holder, never stale
+
+
+def test_bed_of_other_contacts(results_root, tmp_path):
+    """A contact-variant run finds its bed by its contacts; a bed of other contacts is refused."""
+    variant = bed_folder(results_root, "smoke", 5, 1, 0.0, params.run_contacts(dict(young_factor=10, friction=0.3, restitution=0.65)))
+    shutil.copytree(bed_folder(results_root, "smoke", 5, 1), variant)
+    assert variant.endswith("case5_E10_mu0.3_seed1")
+    columns = " young_factor friction iter_period"
+    before = tree_digest(results_root)
+    out = run("x 5 3.6 'smoke' 1 1.5 0.5 10 0.3 158", results_root, tmp_path, columns)
+    assert out.returncode != 0 and "has the contacts Contacts(young_factor=1.0, friction=0.5" in out.stderr
+    out = run("x 5 3.6 'smoke' 1 1.5 0.5 10 0.7 158", results_root, tmp_path, columns)
+    assert out.returncode != 0 and "--young-factor 10 --friction 0.7 --restitution 0.65 --from" in out.stderr
+    out = run("x 5 3.6 'smoke' 1 1.5 0.5 1 0.5 300", results_root, tmp_path, columns)     # the limit is in time:
+    assert out.returncode != 0 and "(allowed: 1 to 235," in out.stderr                      # sqrt(10) more steps
+    out = run("x 5 3.6 'smoke' 1 1.5 0.5 10 0.3 300", results_root, tmp_path, columns)    # on the 10x stiffer bed
+    assert out.returncode != 0 and "has the contacts" in out.stderr
+    out = run("x 5 3.6 'smoke' 1 1.5 0.5 0.5 0.5 50", results_root, tmp_path, columns)
+    assert out.returncode != 0 and out.stderr.strip() == "error: young_factor: 0.5 not allowed (1 <= young_factor <= 10^4)"
+    assert tree_digest(results_root) == before

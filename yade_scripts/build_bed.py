@@ -14,6 +14,14 @@ reloaded, as flow runs do): a build killed, or stopped by ``--max-t-plus`` with 
 "not settled" in bed.json, goes on from there when called again on the same folder
 (with a larger ``--max-t-plus``), and a build that settled is not built again.
 
+A bed of other contacts than the default (``--young-factor``, ``--friction``,
+``--restitution``; engines/contacts.py) is either settled from its own cloud, or, with
+``--from BASE``, derived from the settled default bed BASE of the same preset, case, seed and
+u* (built first, in this process, if missing; waited for if another process builds it): the
+same grains given the new friction and restitution (every contact remade by the new
+functors), stiffened in place in stages to the new modulus (yade_scripts/settling.py), and
+settled to rest again. A derived bed isolates the contacts from the bed-to-bed spread.
+
 Feeds every flow run (yade_scripts/flow_run.py). Run headless:
     /usr/bin/python3 yade_scripts/build_bed.py --case 5 --preset quick --seed 1 --out DIR
 (or ``yade -n -x yade_scripts/build_bed.py ...``). Writes DIR/bed.yade.gz and DIR/bed.json.
@@ -21,6 +29,7 @@ Feeds every flow run (yade_scripts/flow_run.py). Run headless:
 loads, but the bed itself is then not reproducible bit for bit from its seed.
 """
 import argparse
+import math
 import os
 import shutil
 import sys
@@ -43,6 +52,7 @@ from yade import O, pack, utils, Vector3  # noqa: E402
 import numpy as np  # noqa: E402
 
 from engines import concentration, coupling, measures, packing, rest, units  # noqa: E402
+from engines.contacts import Contacts  # noqa: E402
 from analysis import results  # noqa: E402
 
 CLOUDS = ("rsa", "makecloud")   # engines/packing.py (O(N)), or YADE's SpherePack.makeCloud (O(N^2); sessions 1-2)
@@ -62,6 +72,11 @@ def parse(argv):
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--convention", default="u_star", help=f"one of {', '.join(units.CONVENTIONS)}")
     p.add_argument("--u-star", type=float, default=0.0, help=f"{params.SPEC['u_star'].meaning}")
+    for name in ("young_factor", "friction", "restitution"):
+        p.add_argument("--" + name.replace("_", "-"), type=float, default=params.SPEC[name].default,
+                       help=params.SPEC[name].meaning)
+    p.add_argument("--from", dest="from_", metavar="BASE", default=None,
+                   help="derive the bed from the settled default-contact bed in BASE (built first if missing)")
     p.add_argument("--medium", choices=("fluid", "vacuum"), default="fluid")
     p.add_argument("--vacuum-damping", type=float, default=0.6, help="numerical damping in vacuum")
     p.add_argument("--presettle", type=int, default=1,
@@ -87,8 +102,12 @@ def parse(argv):
     p.add_argument("--threads", type=int, default=1, help="OpenMP threads (more than 1: the bed is not bitwise reproducible)")
     p.add_argument("--out", required=True, help="folder for bed.yade.gz and bed.json")
     a = p.parse_args(argv)
-    if not params.SPEC["u_star"].ok(a.u_star):
-        p.exit(2, f"error: u-star: {a.u_star} not allowed ({params.SPEC['u_star'].allowed})\n")
+    for name in ("u_star", "young_factor", "friction", "restitution"):
+        if not params.SPEC[name].ok(getattr(a, name)):
+            p.exit(2, f"error: {name.replace('_', '-')}: {getattr(a, name)} not allowed ({params.SPEC[name].allowed})\n")
+    a.contacts = Contacts(a.young_factor, a.friction, a.restitution)
+    if a.from_ is not None and a.contacts == Contacts():
+        p.exit(2, "error: from: a bed derived from another needs other contacts (--young-factor, --friction or --restitution)\n")
     a.case_ = units.case(a.case, a.convention, a.u_star or None) if 1 <= a.case <= 6 else None
     if a.max_t_plus is None and a.case_ is not None:
         a.max_t_plus = MAX_T_PLUS * units.case(a.case, a.convention).time / a.case_.time
@@ -112,7 +131,7 @@ def build(args):
     lid_z = pre.lid_plus * case.length + 0.5 * d
     rng = np.random.default_rng(args.seed)
     O.reset()
-    contacts = scene.contact_setup(case)
+    contacts = scene.contact_setup(case, args.contacts)
     scene.periodic_cell(length, width, lid_z + d)
     floor = scene.sphere_layer(0.5 * d, d, length, width, coupling.MASK_FLOOR, rng, FLOOR_JITTER)
     scene.sphere_layer(lid_z, d, length, width, coupling.MASK_LID)
@@ -135,22 +154,55 @@ def build(args):
         b.state.vel = Vector3(*vel)
         O.bodies.append(b)
     n_slices = int(np.ceil((lid_z + d) / (SLICE_D * d))) + 2
-    hydro = coupling.HydroParams(surface=0.0, shear_rate=0.0, penetration=d, slice_z0=-d,
-                                 slice_dz=SLICE_D * d, n_slices=n_slices, time_unit=case.time,
+    meta = dict(contacts, n_spheres=n, floor_spheres=len(floor), bottom_m=bottom, lid_z_m=lid_z,
+                cell_m=[length, width, lid_z + d], slice_dz_m=SLICE_D * d, n_slices=n_slices)
+    settling_engines(case, args, meta, args.presettle)
+    return case, pre, meta
+
+
+def settling_engines(case, args, meta, soft):
+    """The settling engines (the quiescent fluid, unless in vacuum) and the settling tags; with
+    ``soft`` > 1 the grains start soft^2 times softer on a soft times longer step."""
+    hydro = coupling.HydroParams(surface=0.0, shear_rate=0.0, penetration=case.d, slice_z0=-case.d,
+                                 slice_dz=meta["slice_dz_m"], n_slices=meta["n_slices"], time_unit=case.time,
                                  rho_fluid=case.rho_fluid, mu=case.rho_fluid * case.nu,
                                  gravity=[0.0, 0.0, -case.gravity])
     fluid = args.medium == "fluid"
-    runner = coupling.runner(hydro, settling.ITER_PERIOD) if fluid else None
-    O.engines = scene.engines(runner, damping=args.damping if fluid else args.vacuum_damping)
+    refresh = settling.refresh_s(case)
+    runner = coupling.runner(hydro, max(1, int(round(refresh / O.dt)))) if fluid else None
+    O.engines = scene.engines(runner, damping=args.damping if fluid else args.vacuum_damping,
+                              restitution=args.contacts.restitution)
     O.tags["settle_undamped_from"] = "-1"       # the check from which the fluid settles undamped
     O.tags["settle_real_from"] = "-1"           # the check from which the contacts are the real ones
-    O.tags["real_young"], O.tags["real_dt"] = repr(contacts["young_pa"]), repr(O.dt)
-    O.tags["settle_stage"] = "0"
-    if args.presettle > 1:
-        settling.soften(args.presettle, runner)
-    return case, pre, dict(contacts, n_spheres=n, floor_spheres=len(floor), bottom_m=bottom,
-                           lid_z_m=lid_z, cell_m=[length, width, lid_z + d],
-                           slice_dz_m=SLICE_D * d, n_slices=n_slices)
+    O.tags["real_young"], O.tags["real_dt"] = repr(meta["young_pa"]), repr(meta["dt_s"])
+    O.tags["settle_refresh_s"] = repr(refresh)
+    O.tags["settle_stage"], O.tags["settle_soft"] = "0", repr(float(soft))
+    if soft > 1:
+        settling.soften(soft, runner)
+
+
+BASE_FIELDS = ("n_spheres", "floor_spheres", "bottom_m", "lid_z_m", "cell_m", "slice_dz_m", "n_slices")
+
+
+def derive(args):
+    """The scene of a bed of other contacts, from its settled base bed (--from): new friction and
+    restitution at once (every contact remade), the new modulus in stages from the base's."""
+    case, pre = args.case_, preset(args.preset)
+    base = results.read_json(os.path.join(args.from_, "bed.json"))
+    own = (pre.name, case.case, case.u_star, args.seed, Contacts())
+    found = (base["preset"]["name"], base["case"]["case"], base["case"]["u_star"], base["seed"],
+             Contacts(base.get("young_factor", 1.0), base["friction"], base["restitution"]))
+    if found != own:
+        raise SystemExit(f"from: {args.from_} is the bed of {found}, not of (preset, case, u*, seed, default contacts) {own}")
+    O.load(os.path.join(args.from_, "bed.yade.gz"))
+    grain = next(m for m in O.materials if m.label == "grain")
+    grain.frictionAngle = math.atan(args.contacts.friction)
+    if (args.contacts.friction, args.contacts.restitution) != (found[4].friction, found[4].restitution):
+        O.interactions.clear()                    # remade at the next step, by the new engines' fresh collider
+    meta = dict(scene.contact_record(case, args.contacts), **{k: base[k] for k in BASE_FIELDS},
+                derived_from=dict(folder=args.from_, git_commit=base["git_commit"], t_plus=O.time / case.time))
+    settling_engines(case, args, meta, math.sqrt(args.contacts.young_factor))
+    return case, pre, meta
 
 
 def describe(case, meta):
@@ -174,7 +226,15 @@ def describe(case, meta):
 def main(argv):
     args = parse(argv)
     preemption.install()
-    lock = results.hold_lock(args.out)        # held until this process ends
+    if args.from_ is not None:                # the base first, here or by whoever is building it
+        make(argparse.Namespace(**dict(vars(args), out=args.from_, from_=None, contacts=Contacts())), wait=True)
+    make(args)
+
+
+def make(args, wait=False):
+    """Build, or go on settling, the bed of ``args`` in args.out; with ``wait``, wait for another
+    process building it instead of refusing."""
+    lock = results.hold_lock(args.out, wait)    # held until this process ends
     if lock is None:
         raise SystemExit(f"bed: another process is building {args.out}; not started")
     bed_json = os.path.join(args.out, "bed.json")
@@ -183,7 +243,7 @@ def main(argv):
         print(f"bed: {args.out} is already settled; not built again", flush=True)
         return
     commit = old.get("git_commit") or results.git_commit()   # the code that started the bed
-    case, pre, meta = build(args)
+    case, pre, meta = build(args) if args.from_ is None else derive(args)
     history, spent = settling.load(args.out)
     if history:
         print(f"bed: continuing from its settling state at t+ = {history[-1]['t_plus']:.2f}", flush=True)
@@ -191,7 +251,9 @@ def main(argv):
     meta.update(describe(case, meta))
     h = history[-1]
     meta.update(case=case.record(), preset=pre.record(), seed=args.seed, medium=args.medium,
-                cloud=args.cloud, cloud_fraction=args.cloud_fraction, extra_t_plus=args.extra_t_plus, damping=args.damping, presettle=args.presettle, status=SETTLED if done else NOT_SETTLED,
+                cloud=args.cloud, cloud_fraction=args.cloud_fraction, extra_t_plus=args.extra_t_plus, damping=args.damping,
+                presettle=args.presettle if args.from_ is None else math.sqrt(args.contacts.young_factor),
+                status=SETTLED if done else NOT_SETTLED,
                 settle=dict(t_plus=float(h["t_plus"]), steps=O.iter, mean_speed_u_star=float(h["mean"]),
                             quantile_speed_u_star=float(h["quantile"]), max_speed_u_star=float(h["max"]),
                             criterion=args.criterion.record(), why_not=why,

@@ -14,19 +14,28 @@ from yade import O
 
 from analysis import results
 from engines import brinkman, concentration, coupling, measures, profile, units
+from engines.contacts import Contacts
 
 FIXED_ROW_D = 0.6         # bed spheres with centres this many d above the floor's top are fixed
 PROFILE_SLICE_D = 0.5     # slice thickness of the in-bed profiles, d
 PROFILE_ABOVE_D = 4.0     # profiles reach this many d above the bed surface
 
 
-def check_bed(folder, case):
+def bed_contacts(bed):
+    """The engines.contacts.Contacts a bed record was settled with (older beds: the default modulus)."""
+    return Contacts(bed.get("young_factor", 1.0), bed["friction"], bed["restitution"])
+
+
+def check_bed(folder, case, contacts=Contacts()):
     """The bed record of ``folder``; SystemExit naming what is wrong if the bed is missing, not
-    settled or of another case. Reads only."""
+    settled or of another case or other contacts. Reads only."""
     path = os.path.join(folder, "bed.yade.gz")
     record = os.path.join(folder, "bed.json")
     bed = results.read_json(record) if os.path.exists(record) else None
     own = "" if case.u_star == units.case(case.case, case.convention).u_star else f" --u-star {case.u_star!r}"
+    if contacts != Contacts():
+        own += (f" --young-factor {contacts.young_factor:g} --friction {contacts.friction:g} --restitution "
+                f"{contacts.restitution:g} --from ITS_DEFAULT_CONTACT_BED")
     if bed is not None and bed.get("status", "settled") != "settled":
         raise SystemExit(f"bed: {folder} is not settled ({bed['settle']['why_not']}); continue "
                          f"it with yade_scripts/build_bed.py --case {case.case}{own} --out {folder} --max-t-plus LARGER")
@@ -36,12 +45,14 @@ def check_bed(folder, case):
     if (bed["case"]["case"], bed["case"]["convention"], bed["case"]["u_star"]) != (case.case, case.convention, case.u_star):
         raise SystemExit(f"bed: {path} belongs to case {bed['case']['case']} ({bed['case']['convention']}, u* = "
                          f"{bed['case']['u_star']:g} m/s), not case {case.case} ({case.convention}, u* = {case.u_star:g} m/s)")
+    if bed_contacts(bed) != contacts:
+        raise SystemExit(f"bed: {path} has the contacts {bed_contacts(bed)}, not {contacts}")
     return bed
 
 
-def load_bed(folder, case):
+def load_bed(folder, case, contacts=Contacts()):
     """O.load the bed in ``folder`` after check_bed; returns its record."""
-    bed = check_bed(folder, case)
+    bed = check_bed(folder, case, contacts)
     O.load(os.path.join(folder, "bed.yade.gz"))
     return bed
 
@@ -200,7 +211,7 @@ PROFILE_DECAY_D = 6.0     # the decay depth is looked for this many d below the 
 def install(case, bed, surface, p_plus, iter_period, **options):
     """Replace the bed's engines by the flow run's; returns the coupling parameters."""
     hydro = hydro_params(case, bed, surface, p_plus, iter_period=iter_period, **options)
-    O.engines = scene.engines(coupling.runner(hydro, iter_period))
+    O.engines = scene.engines(coupling.runner(hydro, iter_period), restitution=bed_contacts(bed).restitution)
     return hydro
 
 

@@ -31,6 +31,7 @@ try:
     CHECKED = params.check(layout.row(TABLE_LINE) if TABLE_LINE else {})
 except (ValueError, OSError) as error:
     sys.exit(f"error: {error}")
+CONTACTS = params.run_contacts(CHECKED)      # the bed's contacts, which choose the bed
 
 from yade_scripts import flow, preemption, scene  # noqa: E402  (imports YADE)
 from analysis.layout import bed_folder, preset, run_folder  # noqa: E402
@@ -62,8 +63,8 @@ def description():
 
 def start(case, out, meta_path):
     """A new run from its bed: fix the bottom row, switch the flow on, record t+ = 0."""
-    bed_dir = bed_folder(P.results_root, P.preset, P.case, P.seed, P.u_star)
-    bed = flow.load_bed(bed_dir, case)
+    bed_dir = bed_folder(P.results_root, P.preset, P.case, P.seed, P.u_star, CONTACTS)
+    bed = flow.load_bed(bed_dir, case, CONTACTS)
     n_fixed = flow.fix_bottom_row(bed, case.d)
     surface = bed["surface_m"][P.surface]
     meta = dict(params=dict(CHECKED), description=description(), case=case.record(), preset=preset(P.preset).record(),
@@ -102,7 +103,7 @@ def main():
     if is_complete(meta_path, out):
         return
     if flow.latest_checkpoint(out) is None:          # bad input stops here, before anything is written
-        flow.check_bed(bed_folder(P.results_root, P.preset, P.case, P.seed, P.u_star), case)
+        flow.check_bed(bed_folder(P.results_root, P.preset, P.case, P.seed, P.u_star, CONTACTS), case, CONTACTS)
     lock = results.hold_lock(out)                    # held until this process ends
     if lock is None:
         sys.exit(f"run {description()}: another process is running it in {out}; not started")

@@ -8,11 +8,11 @@ import os
 from dataclasses import dataclass
 
 from engines import brinkman, concentration, forces, measures, profile, units
+from engines.contacts import Contacts
 from analysis.layout import PRESETS
 
 PHI_MAX = 0.64                 # random close packing: the densest bed the drag sees
 STABILITY_MARGIN = 0.5         # refresh period at most half the explicit limit 2 tau, i.e. h <= tau
-DT_PLUS = 2.0e-4               # collision step in t+ (yade_scripts/scene.py DT_PLUS)
 
 
 @dataclass(frozen=True)
@@ -64,6 +64,12 @@ SPEC = {
     "sweep_seed": Param(1, "seed of the sweep events", "whole number 0 to 10^9", _integer(0, 10 ** 9)),
     "u_star": Param(0.0, "friction velocity in place of the case's, m/s; the case keeps its grains (0: the case's own)",
                     "0, or 0.001 <= u_star <= 0.1", lambda v: v == 0 or _number(1e-3, 0.1)(v)),
+    "young_factor": Param(1.0, "Young's modulus over the paper's step's, on a step sqrt(factor) shorter (engines/contacts.py); "
+                          "the bed is the default one stiffened", "1 <= young_factor <= 10^4", _number(1, 1e4)),
+    "friction": Param(Contacts().friction, "sliding friction coefficient of the bed and its run", "0 <= friction <= 2",
+                      _number(0, 2)),
+    "restitution": Param(Contacts().restitution, "normal restitution coefficient of the bed and its run",
+                         "0.05 <= restitution <= 1", _number(0.05, 1)),
     "convention": Param("u_star", "how Table 1 is read (engines/units.py)", ", ".join(units.CONVENTIONS), _one_of(units.CONVENTIONS)),
     "checkpoint_t_plus": Param(5.0, "checkpoint interval, t+", "0.1 <= checkpoint_t_plus <= 10000", _number(0.1, 1e4)),
     "results_root": Param("results", "folder holding <preset>/beds and <preset>/runs", "a folder path", lambda v: isinstance(v, str) and v != ""),
@@ -81,10 +87,15 @@ def run_case(values):
     return units.case(values["case"], values["convention"], values["u_star"] or None)
 
 
-def max_iter_period(c):
+def run_contacts(values):
+    """The engines.contacts.Contacts of a checked parameter set (they choose its bed)."""
+    return Contacts(float(values["young_factor"]), float(values["friction"]), float(values["restitution"]))
+
+
+def max_iter_period(c, contacts=Contacts()):
     """Largest refresh period (steps) with h <= tau_drag in the densest bed (STABILITY_MARGIN of 2 tau)."""
     tau = forces.drag_response_time(c.d, c.rho_grain, 1 - PHI_MAX, forces.Fluid(c.rho_fluid, c.rho_fluid * c.nu))
-    return int(STABILITY_MARGIN * 2 * tau / (DT_PLUS * c.time))
+    return int(STABILITY_MARGIN * 2 * tau / (contacts.dt_plus() * c.time))
 
 
 def check(row):
@@ -96,7 +107,7 @@ def check(row):
     for name, p in SPEC.items():
         if not p.ok(values[name]):
             raise ValueError(f"{name}: {values[name]!r} not allowed ({p.allowed})")
-    limit = max_iter_period(run_case(values))
+    limit = max_iter_period(run_case(values), run_contacts(values))
     if values["iter_period"] > limit:
         raise ValueError(f"iter_period: {values['iter_period']} breaks the drag's explicit-stability limit for case "
                          f"{values['case']} (allowed: 1 to {limit}, i.e. refresh <= drag response time in a packed bed)")

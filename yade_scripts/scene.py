@@ -11,43 +11,38 @@ import numpy as np
 
 from analysis import results
 from engines import coupling, measures, units
+from engines.contacts import Contacts, POISSON, PWAVE_FRACTION, young_for_step
 from engines.yade_boot import VERSION  # noqa: F401  (YADE's version, for the records)
-from yade import (O, Matrix3, utils, FrictMat, ForceResetter, InsertionSortCollider,
+from yade import (O, Matrix3, Vector3, utils, FrictMat, ForceResetter, InsertionSortCollider,
                   Bo1_Sphere_Aabb, InteractionLoop, Ig2_Sphere_Sphere_ScGeom,
                   Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin,
                   NewtonIntegrator)
 
-RESTITUTION = 0.65          # paper, after Schmeeckle & Nelson (2003)
-FRICTION = 0.5              # sliding coefficient mu_f: not given by the paper; quartz on quartz
-POISSON = 0.25              # not given by the paper; quartz ~0.1-0.3
-DT_PLUS = 2.0e-4            # paper's collision step Dtc = 2e-6 L/U with L = 100 nu/u*
-PWAVE_FRACTION = 0.5        # dt = PWAVE_FRACTION * r sqrt(rho/E): sets E from the paper's dt
 
 
-def young_for_step(case, dt):
-    """Young's modulus E for which ``dt`` is PWAVE_FRACTION of YADE's P-wave step."""
-    return case.rho_grain * (PWAVE_FRACTION * 0.5 * case.d / dt) ** 2
+def contact_record(case, contacts):
+    """The record of a bed's contacts (bed.json "young_pa", "friction", ...): its step and modulus."""
+    dt = contacts.dt_plus() * case.time
+    return dict(contacts.record(), dt_s=dt, dt_plus=contacts.dt_plus(), young_pa=young_for_step(case.rho_grain, case.d, dt),
+                poisson=POISSON, pwave_fraction=PWAVE_FRACTION, twisting="none", rolling="none")
 
 
-def contact_setup(case, dt_plus=DT_PLUS, friction=FRICTION):
-    """Set O.dt from ``dt_plus`` and add the grain material; returns its record."""
-    dt = dt_plus * case.time
-    young = young_for_step(case, dt)
-    O.dt = dt
-    O.materials.append(FrictMat(young=young, poisson=POISSON, density=case.rho_grain,
-                                frictionAngle=math.atan(friction), label="grain"))
-    return dict(dt_s=dt, dt_plus=dt_plus, young_pa=young, poisson=POISSON, friction=friction,
-                restitution=RESTITUTION, pwave_fraction=PWAVE_FRACTION, twisting="none",
-                rolling="none")
+def contact_setup(case, contacts=Contacts()):
+    """Set O.dt from the contacts' step and add the grain material; returns its record."""
+    record = contact_record(case, contacts)
+    O.dt = record["dt_s"]
+    O.materials.append(FrictMat(young=record["young_pa"], poisson=POISSON, density=case.rho_grain,
+                                frictionAngle=math.atan(contacts.friction), label="grain"))
+    return record
 
 
-def engines(hydro_runner, damping=0.0, gravity=units.GRAVITY):
+def engines(hydro_runner, damping=0.0, gravity=units.GRAVITY, restitution=Contacts().restitution):
     """The engine list: contacts, then the fluid forces (if any), then integration."""
     return [e for e in (
         ForceResetter(),
         InsertionSortCollider([Bo1_Sphere_Aabb()]),
         InteractionLoop([Ig2_Sphere_Sphere_ScGeom()],
-                        [Ip2_FrictMat_FrictMat_MindlinPhys(en=RESTITUTION)],
+                        [Ip2_FrictMat_FrictMat_MindlinPhys(en=restitution)],
                         [Law2_ScGeom_MindlinPhys_Mindlin()]),
         hydro_runner,
         NewtonIntegrator(gravity=(0, 0, -gravity), damping=damping, label="newton"),
@@ -113,12 +108,17 @@ def free_speeds():
 
 
 def max_relative_overlap():
-    """Largest penetration depth over the smaller diameter, over all real contacts."""
+    """Largest overlap r1 + r2 - |x2 - x1| over the smaller diameter, over all real contacts, from
+    the positions: a scene just loaded (a settling checkpoint) has no penetration depths until its
+    next step."""
     worst = 0.0
     for i in O.interactions:
         if i.isReal:
-            d = 2.0 * min(O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius)
-            worst = max(worst, i.geom.penetrationDepth / d)
+            b1, b2 = O.bodies[i.id1], O.bodies[i.id2]
+            shift = O.cell.hSize * Vector3(*i.cellDist) if O.periodic else Vector3.Zero
+            gap = (b2.state.pos + shift - b1.state.pos).norm()
+            r1, r2 = b1.shape.radius, b2.shape.radius
+            worst = max(worst, (r1 + r2 - gap) / (2.0 * min(r1, r2)))
     return worst
 
 

@@ -9,12 +9,19 @@ import time
 
 import numpy as np
 
-from yade_scripts import preemption, scene
+from yade_scripts import params, preemption, scene
 from yade import O
 from engines import concentration, coupling, rest
+from engines.contacts import Contacts
 
 SETTLING = "settling"     # the folder of the settling checkpoint
-ITER_PERIOD = 50          # the fluid's refresh in quiescent settling, steps of the real contacts
+ITER_PERIOD = 50          # the fluid's refresh in quiescent settling, steps of the default contacts
+
+
+def refresh_s(case):
+    """The settling fluid's refresh interval, s: ITER_PERIOD default steps, or the drag's stability
+    limit where that is shorter (small u*: 26 steps for d = 0.15 mm at theta = 0.01)."""
+    return min(ITER_PERIOD, params.max_iter_period(case)) * Contacts().dt_plus() * case.time
 
 
 def soften(k, runner, stage=0, stages=1):
@@ -33,8 +40,9 @@ def soften(k, runner, stage=0, stages=1):
         if i.isReal:
             i.phys.kno *= ratio
             i.phys.kso *= ratio
-    if runner is not None:
-        runner.iterPeriod = max(1, int(round(ITER_PERIOD / soft)))
+    if runner is not None:                  # the same refresh interval in time as the default contacts'
+        refresh = float(O.tags["settle_refresh_s"]) if "settle_refresh_s" in O.tags.keys() else ITER_PERIOD * real_dt
+        runner.iterPeriod = max(1, int(round(refresh / O.dt)))
 
 
 def newton():
@@ -83,15 +91,16 @@ def settle(case, meta, args, history, spent):
     crit = args.criterion
     per_checkpoint = max(1, int(round(args.checkpoint_t_plus / crit.check_t_plus)))
     start = time.time()
+    soft = float(O.tags["settle_soft"]) if "settle_soft" in O.tags.keys() else args.presettle
     first_rest = next((h["t_plus"] for k, h in enumerate(history) if rest.at_rest(history[:k + 1], crit)[0]), None)
     while True:
         t_plus = O.time / case.time
         undamped = max(int(O.tags["settle_undamped_from"]), int(O.tags["settle_real_from"]))
         done, why = rest.at_rest(history[max(0, undamped):], crit)
         stage = int(O.tags["settle_stage"])
-        if args.presettle > 1 and int(O.tags["settle_real_from"]) < 0 and (done or stage > 0):
+        if soft > 1 and int(O.tags["settle_real_from"]) < 0 and (done or stage > 0):
             stage += 1                                       # soft settling over: stiffen, a stage a check
-            soften(args.presettle, next((e for e in O.engines if e.label == "hydro"), None), stage, STIFFEN_STAGES)
+            soften(soft, next((e for e in O.engines if e.label == "hydro"), None), stage, STIFFEN_STAGES)
             O.tags["settle_stage"] = str(stage)
             if stage == STIFFEN_STAGES:
                 O.tags["settle_real_from"] = str(len(history))

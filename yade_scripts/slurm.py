@@ -105,7 +105,7 @@ def plan(a):
                      batch_script(body, os.path.join(folder, "beds.txt")), []))
     for bed in sorted({study.bed_of(r) for r in todo.values()}):
         lines = [n for n, r in todo.items() if study.bed_of(r) == bed]
-        name = "runs-{}-case{}-seed{}".format(*bed)
+        name = f"runs-{bed[0]}-" + os.path.basename(layout.bed_folder(root, *bed))
         files[f"{name}.txt"] = "".join(f"{table}:{n}\n" for n in lines)
         body = [env, f"exec {TASK} {YADE_JOB} --threads={a.threads} -x {REPO}/yade_scripts/flow_run.py $ARG"]
         after = [("beds", beds.index(bed))] if bed in beds else []

@@ -22,6 +22,7 @@ from concurrent.futures import ThreadPoolExecutor
 from analysis import archive, layout, results
 from yade_scripts import params
 from analysis.layout import bed_folder, preset, run_folder
+from engines.contacts import Contacts
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PYTHON = "/usr/bin/python3"
@@ -43,8 +44,14 @@ def row_preset(row):
 
 
 def bed_of(row):
-    """(preset, case, seed, u_star) of the bed a table row runs on."""
-    return row_preset(row), row.get("case", 5), row.get("seed", 1), row.get("u_star", 0.0)
+    """(preset, case, seed, u_star, contacts) of the bed a table row runs on."""
+    contacts = params.run_contacts({k: row.get(k, params.SPEC[k].default) for k in ("young_factor", "friction", "restitution")})
+    return row_preset(row), row.get("case", 5), row.get("seed", 1), row.get("u_star", 0.0), contacts
+
+
+def base_of(bed):
+    """The bed with the default contacts that a bed of other contacts is derived from."""
+    return bed[:4] + (Contacts(),)
 
 
 def pending(path, root="results"):
@@ -60,10 +67,14 @@ def beds_to_build(rows, root="results"):
 
 
 def bed_command(bed, root="results"):
-    """The build_bed.py command line of a bed (also what a SLURM bed task runs)."""
+    """The build_bed.py command line of a bed (also what a SLURM bed task runs); a bed of other
+    contacts is derived from its base bed, which the same command builds first if missing."""
+    contacts = bed[4]
+    variant = ["--from", bed_folder(root, *base_of(bed)), "--young-factor", repr(contacts.young_factor),
+               "--friction", repr(contacts.friction), "--restitution", repr(contacts.restitution)]
     return [os.path.join(HERE, "build_bed.py"), "--preset", bed[0], "--case", str(bed[1]), "--seed", str(bed[2]),
             "--out", bed_folder(root, *bed), "--extra-t-plus", f"{preset(bed[0]).extra_settle_t_plus:g}"] + (
-            ["--u-star", repr(bed[3])] if bed[3] else [])
+            ["--u-star", repr(bed[3])] if bed[3] else []) + (variant if contacts != Contacts() else [])
 
 
 def build_beds(path, jobs, root="results"):

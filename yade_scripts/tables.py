@@ -169,13 +169,33 @@ def shields_text():
                  lines, COLUMNS + ("profile", "u_star", "iter_period"))
 
 
+CONTACT_P_PLUS = (3.6, 1.4)
+# (name, young_factor, friction, restitution): the quick bed of seed 1 with one contact parameter changed
+CONTACT_VARIANTS = (("base", 1, 0.5, 0.65), ("E10", 10, 0.5, 0.65), ("E100", 100, 0.5, 0.65), ("E1000", 1000, 0.5, 0.65),
+                    ("mu0.3", 1, 0.3, 0.65), ("mu0.7", 1, 0.7, 0.65), ("e0.3", 1, 0.5, 0.3), ("e0.9", 1, 0.5, 0.9))
+
+
+def contacts_text():
+    """Case 5 on the quick cell's bed of seed 1 with other contacts (issue 12), each bed derived
+    from the default one (yade_scripts/build_bed.py --from): Young's modulus 10-1000 times the
+    step's, friction 0.3 and 0.7, restitution 0.3 and 0.9. The fluid refresh keeps the default's
+    interval in time: 50 sqrt(young_factor) of the shorter steps."""
+    pre = PRESETS["contacts"]
+    lines = [f"contacts_{name}_case5_P{p:g}_seed1 5 {p:g} 'contacts' 1 {pre.duration_t_plus:g} {pre.ramp_t_plus:g} "
+             f"{factor} {mu} {e} {round(SPEC['iter_period'].default * factor ** 0.5)}"
+             for name, factor, mu, e in CONTACT_VARIANTS for p in CONTACT_P_PLUS]
+    return table("contacts", "Case 5's quick bed of seed 1 with other contacts: modulus, friction, restitution",
+                 lines, COLUMNS + ("young_factor", "friction", "restitution", "iter_period"))
+
+
 def generated():
     """{file name: text} of every table this module defines."""
     texts = {pre.table: table_text(name) for name, pre in PRESETS.items() if pre.table == f"{name}.table"}
     texts.update({"sensitivity.table": sensitivity_text(), "ensemble.table": ensemble_text(), "cases.table": cases_text(),
                   "collapse.table": collapse_text(), "settling.table": settling_text(),
                   "coupled.table": coupled_text(), "sweeps.table": sweeps_text(),
-                  "convergence.table": convergence_text(), "shields.table": shields_text()})
+                  "convergence.table": convergence_text(), "shields.table": shields_text(),
+                  "contacts.table": contacts_text()})
     return texts
 
 

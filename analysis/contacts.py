@@ -1,0 +1,43 @@
+"""Steady v_t+ on beds of other contacts against the default bed's (issue 12).
+
+The runs of yade_scripts/contacts.table: Case 5's quick bed of seed 1 and beds derived from
+it (yade_scripts/build_bed.py --from) with Young's modulus 10, 100 and 1000 times the step's,
+friction 0.3 and 0.7, restitution 0.3 and 0.9, each against the default bed's run at the same
+P+. The same grains in every bed, so a ratio is the contacts' effect, not the bed-to-bed
+spread; its 95 % interval combines the two runs' standard errors. analysis/convergence.py
+writes the table and fig_contacts into results/convergence/.
+"""
+import os
+
+import numpy as np
+
+from analysis import runs as stored, sensitivity
+from analysis.layout import TABLES
+from analysis.style import save
+
+TABLE = os.path.join(TABLES, "contacts.table")
+Z95 = 1.959963984540054
+
+
+def ratio_interval(r):
+    """The 95 % half-width of a row's ratio, from the two runs' standard errors."""
+    return Z95 * r["ratio"] * np.hypot(r["stderr"] / r["value"], r["base_stderr"] / r["base"])
+
+
+def markdown(out, missing):
+    lines = ["## Contact parameters (Case 5, the quick bed of seed 1 and beds derived from it)", "",
+             "| variant | P+ | steady v_t+ | default contacts | ratio (95 %) | wall time (s) |", "|---|---|---|---|---|---|"]
+    for r in out:
+        flag = "" if r["resolved"] else " (not resolved)"
+        lines.append(f"| {r['variant']} | {r['p_plus']:g} | {r['value']:.3g} +- {r['stderr']:.2g} | {r['base']:.3g} +- "
+                     f"{r['base_stderr']:.2g} | {r['ratio']:.3g} +- {ratio_interval(r):.2g}{flag} | {r['wall_s']:.0f} |")
+    return "\n".join(lines + stored.left_out(missing)) + "\n"
+
+
+def section(root, folder, table=TABLE):
+    """The contact table's markdown (and fig_contacts in ``folder``), or "" without a complete pair."""
+    out, missing = sensitivity.rows(table, root)
+    if not out:
+        return ""
+    save(sensitivity.figure(out, "Case 5 contacts: ratio to the default bed's run"), folder, "fig_contacts")
+    return markdown(out, missing)
