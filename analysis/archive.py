@@ -81,14 +81,17 @@ def harvest(results_root, presets=None, reference=layout.REFERENCE):
                 _copy(files, folder, target)
                 report["added"].append(name)
             if kind == "beds":
-                _copy_extras(folder, target)
+                _copy_extras(folder, target, derived="derived_from" in meta)
     return report
 
 
-def _copy_extras(folder, target, limit=True):
-    """A bed's optional files (BED_EXTRAS) that ``target`` lacks, below their size limits."""
+def _copy_extras(folder, target, limit=True, derived=False):
+    """A bed's optional files (BED_EXTRAS) that ``target`` lacks, below their size limits; not the
+    scene of a bed derived from another (build_bed.py --from remakes it from its base's)."""
     for name, size in BED_EXTRAS:
         path = os.path.join(folder, name)
+        if derived and name == SCENE:
+            continue
         if os.path.exists(path) and (not limit or os.path.getsize(path) < size) and \
                 not os.path.exists(os.path.join(target, name)):
             _copy((name,), folder, target)

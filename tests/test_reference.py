@@ -82,17 +82,19 @@ def test_reference_runs_are_complete_clean_and_compact():
     assert max(sizes) < 5e6 and sum(sizes) < 20e6
 
 
-def test_a_bed_scene_is_kept_only_below_the_size_limit(tmp_path):
+def test_a_bed_scene_is_kept_only_below_the_size_limit_and_not_for_a_derived_bed(tmp_path):
     root, ref = tmp_path / "results", str(tmp_path / "reference")
-    for name, size in (("case5_seed1", 1000), ("case5_seed2", archive.SCENE_LIMIT + 1)):
+    for name, size, extra in (("case5_seed1", 1000, {}), ("case5_seed2", archive.SCENE_LIMIT + 1, {}),
+                              ("case5_E10_seed1", 1000, {"derived_from": {"folder": "case5_seed1"}})):
         folder = root / "quick" / "beds" / name
         folder.mkdir(parents=True)
-        results.write_json(str(folder / "bed.json"), {"status": "settled"})
+        results.write_json(str(folder / "bed.json"), dict(extra, status="settled"))
         (folder / archive.SCENE).write_bytes(b"x" * size)
     archive.harvest(str(root), reference=ref)
     beds = os.path.join(ref, "quick", "beds")
     assert sorted(os.listdir(os.path.join(beds, "case5_seed1"))) == ["bed.json", archive.SCENE]
     assert os.listdir(os.path.join(beds, "case5_seed2")) == ["bed.json"]
+    assert os.listdir(os.path.join(beds, "case5_E10_seed1")) == ["bed.json"]
     restored = tmp_path / "fresh"
     archive.restore(str(restored), "quick", reference=ref)
     assert (restored / "quick" / "beds" / "case5_seed1" / archive.SCENE).read_bytes() == b"x" * 1000
