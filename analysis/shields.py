@@ -24,6 +24,7 @@ from analysis.style import plt, table_study
 from engines import units
 
 V_SMALL = 1.0e-2          # u*: the "small value" of the crossing criterion
+OTHER_SMALL = (3.0e-3, 3.0e-2)     # the crossing at these small values too: how much the choice matters
 PAPER = "paper's Table 1 (theta_crit against its d+)"
 
 
@@ -85,6 +86,7 @@ def thresholds(out):
         theta = [r["theta"] for r in sweep]
         found[key] = dict(onset=bracket(theta, [r["steady"].resolved for r in sweep]),
                           crossing=crossing(theta, [r["steady"].value for r in sweep]),
+                          others=[crossing(theta, [r["steady"].value for r in sweep], level)[0] for level in OTHER_SMALL],
                           dstar=float(reference.d_star(1e-3 * key[0])), n=len(sweep))
     return found
 
@@ -108,19 +110,20 @@ def markdown(out, missing):
     lines += ["", f"Critical Shields numbers (criteria: analysis/shields.py; v_t+ small = {V_SMALL:g}), with "
               "Soulsby & Whitehouse (1997) and Guo (2002) at the same grains:", "",
               "| d, mm | flow | runs | D* | onset of resolved motion | v_t+ crossing, estimate (interval) | "
-              "Soulsby-Whitehouse | Guo |", "|---|---|---|---|---|---|---|---|"]
+              f"crossing {' and '.join(f'{x:g}' for x in OTHER_SMALL)} | Soulsby-Whitehouse | Guo |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for (d_mm, profile), th in thresholds(out).items():
         est, low, high = th["crossing"]
         sw = float(reference.soulsby_whitehouse(1e-3 * d_mm))
         g = guo_for_grains(th["dstar"])
         lines.append(f"| {d_mm:g} | {profile} | {th['n']} | {th['dstar']:.2f} | {_interval(*th['onset'])} | "
-                     f"{'-' if est is None else f'{est:.3g}'} ({_interval(low, high)}) | {sw:.3g} | {g:.3g} |")
+                     f"{'-' if est is None else f'{est:.3g}'} ({_interval(low, high)}) | "
+                     f"{' and '.join('-' if x is None else f'{x:.3g}' for x in th['others'])} | {sw:.3g} | {g:.3g} |")
     lines += stored.left_out(missing)
     return "\n".join(lines) + "\n"
 
 
-def figure(out):
-    fig, ax = plt.subplots(figsize=(4.6, 3.4))
+def _curves(ax):
     d = np.logspace(-5, -2.5, 200)                          # grain diameters, m
     sw = reference.soulsby_whitehouse(d)
     ax.plot(grain_reynolds(sw, reference.d_star(d)), sw, "k-", lw=1, label="Soulsby & Whitehouse (1997)")
@@ -128,26 +131,38 @@ def figure(out):
     ax.plot(r, reference.guo(r), "k--", lw=1, label="Guo (2002)")
     ax.plot([row.d_plus for row in units.TABLE1.values()], [row.theta_crit for row in units.TABLE1.values()],
             "kx", ms=5, label=PAPER)
-    colours = dict(coupled="C0", exponential="C3")
-    for (d_mm, profile), th in thresholds(out).items():
-        mine = [x for x in out if (x["d_mm"], x["profile"]) == (d_mm, profile)]
-        marker = "o" if d_mm < 0.175 else "s"
-        for k, x in enumerate(mine):
-            ax.plot(x["r_star"], x["theta"], marker, ms=4, color=colours.get(profile, "C2"),
-                    mfc=colours.get(profile, "C2") if x["steady"].resolved else "none",
-                    label=f"runs, d = {d_mm:g} mm, {profile}" if k == 0 else None)
-        low, high = th["onset"]
-        if low is not None and high is not None:
-            mid = np.sqrt(low * high)
-            ax.errorbar(grain_reynolds(mid, th["dstar"]), mid, yerr=[[mid - low], [high - mid]], fmt="_", ms=10,
-                        color=colours.get(profile, "C2"), lw=2, capsize=3,
-                        label=f"model onset, d = {d_mm:g} mm, {profile}")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("$R_* = u_* d / \\nu$")
-    ax.set_ylabel("$\\theta$")
-    ax.set_title("runs: filled = resolved motion", fontsize=7)
-    ax.legend(fontsize=5)
+
+
+def figure(out):
+    """A panel per flow: the runs (filled: resolved motion), the onset bracket (bar) and the
+    v_t+ = V_SMALL crossing with its bracket (star), beside the empirical curves."""
+    found = thresholds(out)
+    profiles = sorted({p for _, p in found})
+    fig, axes = plt.subplots(1, len(profiles), figsize=(3.3 * len(profiles), 3.6), sharey=True, squeeze=False)
+    for ax, profile in zip(axes[0], profiles):
+        _curves(ax)
+        for (d_mm, kind), th in found.items():
+            if kind != profile:
+                continue
+            colour, marker = ("C0", "o") if d_mm < 0.175 else ("C3", "s")
+            mine = [x for x in out if (x["d_mm"], x["profile"]) == (d_mm, kind)]
+            for k, x in enumerate(mine):
+                ax.plot(x["r_star"], x["theta"], marker, ms=4, color=colour, mfc=colour if x["steady"].resolved else "none",
+                        label=f"runs, d = {d_mm:g} mm" if k == 0 else None)
+            for (low, high), est, fmt, what in ((th["onset"], None, "_", "onset"), (th["crossing"][1:], th["crossing"][0], "*",
+                                                                               f"$v_{{t+}}$ = {V_SMALL:g}")):
+                if low is None or high is None:
+                    continue
+                mid = est if est is not None else np.sqrt(low * high)
+                ax.errorbar(grain_reynolds(mid, th["dstar"]) * (1.08 if fmt == "*" else 1.0), mid,
+                            yerr=[[mid - low], [high - mid]], fmt=fmt, ms=7, color=colour, lw=1.2, capsize=2,
+                            label=f"{what}, d = {d_mm:g} mm")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("$R_* = u_* d / \\nu$")
+        ax.set_title("flow coupled both ways" if profile == "coupled" else f"{profile} profile", fontsize=7)
+        ax.legend(fontsize=4.5, loc="upper right")
+    axes[0][0].set_ylabel("$\\theta$")
     fig.tight_layout()
     return fig
 

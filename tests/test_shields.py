@@ -79,5 +79,8 @@ def test_the_study_reads_a_table_finds_each_threshold_and_draws_the_diagram(tmp_
     for d_mm in (0.15, 0.2):
         row = next(line for line in text.splitlines() if line.startswith(f"| {d_mm:g} | coupled | 6 |"))
         assert "| 0.02 to 0.035 |" in row and "0.047 (0.035 to 0.06)" in row
+        # at 0.03 the power law's own 0.047 * 3^(1/3); at 0.003 between the locked run and the first moving one
+        low_level, high_level = row.split(" | ")[6].split(" and ")
+        assert high_level == f"{0.047 * 3 ** (1 / 3):.3g}" and 0.02 < float(low_level) <= 0.035
     assert "Not available (left out): shields_case5_theta0.2_coupled_seed1 (no results)." in text
     assert (root / "shields" / "fig_shields.png").stat().st_size > 10000
