@@ -17,6 +17,7 @@ from analysis.style import save
 
 TABLE = os.path.join(TABLES, "contacts.table")
 Z95 = 1.959963984540054
+TITLE = "Case 5 contacts: ratio to the default bed's run"
 
 
 def ratio_interval(r):
@@ -39,5 +40,5 @@ def section(root, folder, table=TABLE):
     out, missing = sensitivity.rows(table, root)
     if not out:
         return ""
-    save(sensitivity.figure(out, "Case 5 contacts: ratio to the default bed's run"), folder, "fig_contacts")
+    save(sensitivity.figure(out, TITLE), folder, "fig_contacts")
     return markdown(out, missing)

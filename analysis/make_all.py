@@ -11,7 +11,26 @@ import argparse
 import os
 import sys
 
-from analysis import figures, layout, report, results, runs as stored, style, table1
+from analysis import contacts, figures, layout, report, results, runs as stored, sensitivity, shields, style, table1
+
+# presets with a study of their own: its table and figure go into the preset's report too
+# (heading, rows(table, root) -> (out, missing), markdown(out, missing), figure(out), figure name)
+STUDIES = {"shields": ("The Shields threshold the model predicts (analysis/shields.py)", shields.rows, shields.markdown,
+                       shields.figure, "fig_shields"),
+           "contacts": ("", sensitivity.rows, contacts.markdown,          # its markdown has its own heading
+                        lambda out: sensitivity.figure(out, contacts.TITLE), "fig_contacts")}
+
+
+def study_section(preset_name, root, table, out):
+    """The preset's own study as a report section (its figure saved in ``out``), or ""."""
+    if preset_name not in STUDIES:
+        return ""
+    title, rows, markdown, figure, name = STUDIES[preset_name]
+    found, missing = rows(table or os.path.join(layout.TABLES, layout.PRESETS[preset_name].table), root)
+    if not found:
+        return ""
+    style.save(figure(found), out, name)
+    return (f"\n## {title}\n\n" if title else "\n") + markdown(found, missing)
 
 
 def make_all(preset_dir, preset_name, table=None, out=None):
@@ -25,10 +44,11 @@ def make_all(preset_dir, preset_name, table=None, out=None):
     os.makedirs(out, exist_ok=True)
     for name, make in figures.FIGURES.items():
         style.save(make(runs), out, name)
-    table = table1.rows(runs)
-    results.atomic_write(os.path.join(out, "table1.csv"), table1.csv_text(table))
-    results.atomic_write(os.path.join(out, "table1.md"), table1.markdown(table))
-    results.atomic_write(os.path.join(out, "report.md"), report.report(preset_name, runs, skipped))
+    cases = table1.rows(runs)
+    results.atomic_write(os.path.join(out, "table1.csv"), table1.csv_text(cases))
+    results.atomic_write(os.path.join(out, "table1.md"), table1.markdown(cases))
+    extra = study_section(preset_name, os.path.dirname(os.path.abspath(preset_dir)), table, out)
+    results.atomic_write(os.path.join(out, "report.md"), report.report(preset_name, runs, skipped) + extra)
     print(f"analysis: {len(runs)} runs -> {out} (fig3-fig7, table1, report.md)")
     return 0
 

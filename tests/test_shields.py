@@ -84,3 +84,8 @@ def test_the_study_reads_a_table_finds_each_threshold_and_draws_the_diagram(tmp_
         assert high_level == f"{0.047 * 3 ** (1 / 3):.3g}" and 0.02 < float(low_level) <= 0.035
     assert "Not available (left out): shields_case5_theta0.2_coupled_seed1 (no results)." in text
     assert (root / "shields" / "fig_shields.png").stat().st_size > 10000
+    from analysis import make_all                       # the preset's report carries the same table
+    assert make_all.main(["--preset", "shields", "--results", str(root), "--table", str(table)]) == 0
+    report = (root / "shields" / "analysis" / "report.md").read_text()
+    assert "## The Shields threshold the model predicts" in report and row in report
+    assert (root / "shields" / "analysis" / "fig_shields.png").exists()

@@ -67,3 +67,16 @@ def test_the_command_line_reads_beds_and_checks_the_largest(tmp_path, monkeypatc
     assert "Check, fitted without the largest bed (cell20/case5_seed1, 240 columns)" in text
     assert (tmp_path / "surface" / "fig_surface.png").exists()
     assert surface.main(["--results", str(tmp_path / "none")]) == 1
+
+
+def test_each_set_of_grains_counts_once(tmp_path):
+    """A bitwise copy of a bed is named beside it, not pooled twice; a derived bed is left out."""
+    tops = 3 + np.random.default_rng(2).uniform(-0.5, 0.5, 60)
+    _bed(tmp_path, "quick", "case5_seed1", 10, 6, tops)
+    _bed(tmp_path, "contacts", "case5_seed1", 10, 6, tops)
+    _bed(tmp_path, "contacts", "case5_E10_seed1", 10, 6, tops - 0.01)
+    record = tmp_path / "contacts" / "beds" / "case5_E10_seed1" / "bed.json"
+    results.write_json(str(record), dict(results.read_json(str(record)), derived_from=dict(folder="x")))
+    found = surface.beds(str(tmp_path))
+    assert [name for name, _, _ in found] == ["contacts/case5_seed1 = quick/case5_seed1"]
+    assert np.allclose(found[0][2], tops - tops.mean())
