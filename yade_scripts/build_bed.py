@@ -242,7 +242,8 @@ def make(args, wait=False):
     if old.get("status", SETTLED) == SETTLED and os.path.exists(os.path.join(args.out, "bed.yade.gz")):
         print(f"bed: {args.out} is already settled; not built again", flush=True)
         return
-    commit = old.get("git_commit") or results.git_commit()   # the code that started the bed
+    resuming = os.path.exists(os.path.join(args.out, settling.SETTLING))
+    commit = (old.get("git_commit") if resuming else None) or results.git_commit()   # the code that started the bed
     case, pre, meta = build(args) if args.from_ is None else derive(args)
     history, spent = settling.load(args.out)
     if history:
