@@ -106,3 +106,17 @@ def test_reference_beds_regenerate_the_committed_surface_study_exactly(tmp_path)
     assert surface.main(["--results", layout.REFERENCE, "--out", str(tmp_path)]) == 0
     assert (tmp_path / "surface.md").read_text() == open(os.path.join(layout.REFERENCE, "surface", "surface.md")).read(), \
         "regenerate with /usr/bin/python3 -m analysis.surface --results reference"
+
+
+@pytest.mark.parametrize("study, committed", [("shields", os.path.join("shields", "shields.md")),
+                                              ("contacts", os.path.join("convergence", "convergence.md"))])
+def test_reference_runs_regenerate_the_committed_study_tables_exactly(study, committed):
+    """The Shields table (analysis.shields) and the contact ratios (analysis.contacts, in convergence.md)."""
+    from analysis import contacts, sensitivity, shields
+    path = os.path.join(layout.REFERENCE, committed)
+    if not os.path.exists(path):
+        pytest.skip(f"no committed {committed}")
+    table = os.path.join(layout.TABLES, layout.PRESETS[study].table)
+    rows, markdown = (shields.rows, shields.markdown) if study == "shields" else (sensitivity.rows, contacts.markdown)
+    text = markdown(*rows(table, layout.REFERENCE))
+    assert (text in open(path).read()), f"regenerate {committed} (/usr/bin/python3 -m analysis.{'shields' if study == 'shields' else 'convergence'} --results reference)"
