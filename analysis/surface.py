@@ -12,8 +12,8 @@ distribution (peaks over threshold, fitted by maximum likelihood); the highest o
 columns taken as independent then has the quantiles F^-1(q^(1/N)). Reported: the median
 of that highest top for the paper's domain (400 x 100 wall units, 40 000 / d+^2 d^2) with
 two intervals, the 5-95 % range of the highest top itself and the 90 % bootstrap interval
-of its median (beds resampled); and the same prediction, fitted without the largest bed,
-against what the largest bed measured. Writes results/surface/surface.md and fig_surface.png|pdf.
+of its median (beds resampled); and the same prediction, fitted without the beds of the largest
+area, against what those beds measured. Writes results/surface/surface.md and fig_surface.png|pdf.
 """
 import argparse
 import glob
@@ -94,11 +94,12 @@ def analyse(found):
     paper = reference.paper_area(d_plus)
     out = dict(rows=[(name, area_d2(bed), dev.size, float(dev.max())) for name, bed, dev in found],
                paper_area_d2=paper, paper=predict(groups, paper), fit=tail_fit(np.concatenate(groups)), d_plus=d_plus)
-    largest = int(np.argmax([area_d2(bed) for _, bed, _ in found]))
-    rest = [g for k, g in enumerate(groups) if k != largest]
-    if len(rest) >= 2 and area_d2(found[largest][1]) > max(area_d2(b) for k, (_, b, _) in enumerate(found) if k != largest):
-        out["check"] = (found[largest][0], groups[largest].size, float(groups[largest].max()),
-                        predict(rest, groups[largest].size))
+    areas = np.array([area_d2(bed) for _, bed, _ in found])
+    largest = np.flatnonzero(areas == areas.max())
+    rest = [g for k, g in enumerate(groups) if k not in largest]
+    if len(rest) >= 2:
+        n = groups[largest[0]].size
+        out["check"] = ([found[k][0] for k in largest], n, [float(groups[k].max()) for k in largest], predict(rest, n))
     return out
 
 
@@ -114,9 +115,9 @@ def markdown(out):
               f"highest top {med:.3f} d above the mean top (median; the highest top itself 5-95 %: {spread[0]:.3f} to "
               f"{spread[1]:.3f} d; the median's 90 % bootstrap interval over the beds: {boot[0]:.3f} to {boot[1]:.3f} d)."]
     if "check" in out:
-        name, n, measured, (m, s, b) = out["check"]
-        lines += ["", f"Check, fitted without the largest bed ({name}, {n} columns): predicted {m:.3f} d (5-95 %: "
-                  f"{s[0]:.3f} to {s[1]:.3f}), measured {measured:.3f} d."]
+        names, n, measured, (m, s, b) = out["check"]
+        lines += ["", f"Check, fitted without the largest beds ({', '.join(names)}, {n} columns each): predicted "
+                  f"{m:.3f} d (5-95 %: {s[0]:.3f} to {s[1]:.3f}), measured {', '.join(f'{x:.3f}' for x in measured)} d."]
     return "\n".join(lines) + "\n"
 
 

@@ -64,7 +64,7 @@ def test_the_command_line_reads_beds_and_checks_the_largest(tmp_path, monkeypatc
     assert surface.main(["--results", str(tmp_path)]) == 0
     text = (tmp_path / "surface" / "surface.md").read_text()
     assert "| cell20/case5_seed1 | 240 | 240 |" in text and "shields" not in text
-    assert "Check, fitted without the largest bed (cell20/case5_seed1, 240 columns)" in text
+    assert "Check, fitted without the largest beds (cell20/case5_seed1, 240 columns each)" in text
     assert (tmp_path / "surface" / "fig_surface.png").exists()
     assert surface.main(["--results", str(tmp_path / "none")]) == 1
 
