@@ -78,7 +78,7 @@ def test_reference_runs_are_complete_clean_and_compact():
         assert archive.clean(results.read_json(meta_path)), folder
         assert sorted(os.listdir(folder)) == sorted(archive.RUN_FILES), folder
     sizes = [os.path.getsize(p) for p in glob.glob(os.path.join(layout.REFERENCE, "**", "*"), recursive=True)
-             if os.path.isfile(p)]
+             if os.path.isfile(p) and not p.endswith((".png", ".pdf"))]     # figures are regenerated, never committed
     assert max(sizes) < 5e6 and sum(sizes) < 20e6
 
 
