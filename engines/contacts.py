@@ -7,7 +7,7 @@ YADE's P-wave step (``young_for_step``); a ``young_factor`` F > 1 makes the grai
 stiffer on a step sqrt(F) shorter, the same fraction of the P-wave step (issue 12).
 """
 import math
-from dataclasses import dataclass, asdict
+from dataclasses import dataclass, asdict, fields
 
 RESTITUTION = 0.65          # paper, after Schmeeckle & Nelson (2003)
 FRICTION = 0.5              # sliding coefficient mu_f: not given by the paper; quartz on quartz
@@ -35,6 +35,12 @@ class Contacts:
 
     def record(self):
         return asdict(self)
+
+    @classmethod
+    def of(cls, values):
+        """The contacts named in a mapping (a table row, a run's parameters, a bed record); a
+        field it lacks takes the default (older bed records have no young_factor)."""
+        return cls(*(float(values.get(f.name, f.default)) for f in fields(cls)))
 
 
 def young_for_step(rho, d, dt):

@@ -58,3 +58,9 @@ def test_a_cluster_plan_has_a_run_array_per_contact_bed(tmp_path):
     assert len(beds) == 8 and sum("--from" in b for b in beds) == 7
     assert all(after == [("beds", k)] for k, (_, _, _, after) in enumerate(
         sorted(arrays, key=lambda j: j[3][0][1])))
+
+
+def test_contacts_of_a_row_a_run_or_a_bed_record():
+    """A field the mapping lacks takes the default: a table row without the columns, an older bed record."""
+    assert Contacts.of({}) == Contacts() and Contacts.of(dict(friction=0.5, restitution=0.65)) == Contacts()
+    assert Contacts.of(dict(young_factor=10, friction=0.3, restitution=0.9, case=5)) == Contacts(10.0, 0.3, 0.9)

@@ -8,6 +8,7 @@ import pytest
 
 from analysis import results
 from engines import units
+from engines.contacts import Contacts
 from tests.conftest import REPO
 from yade_scripts import params
 from analysis.layout import PRESETS, bed_folder, run_folder
@@ -139,7 +140,7 @@ def test_a_run_another_process_holds_is_not_started_twice(results_root, tmp_path
 
 def test_bed_of_other_contacts(results_root, tmp_path):
     """A contact-variant run finds its bed by its contacts; a bed of other contacts is refused."""
-    variant = bed_folder(results_root, "smoke", 5, 1, 0.0, params.run_contacts(dict(young_factor=10, friction=0.3, restitution=0.65)))
+    variant = bed_folder(results_root, "smoke", 5, 1, 0.0, Contacts(10.0, 0.3, 0.65))
     shutil.copytree(bed_folder(results_root, "smoke", 5, 1), variant)
     assert variant.endswith("case5_E10_mu0.3_seed1")
     columns = " young_factor friction iter_period"

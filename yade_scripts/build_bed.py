@@ -191,7 +191,7 @@ def derive(args):
     base = results.read_json(os.path.join(args.from_, "bed.json"))
     own = (pre.name, case.case, case.u_star, args.seed, Contacts())
     found = (base["preset"]["name"], base["case"]["case"], base["case"]["u_star"], base["seed"],
-             Contacts(base.get("young_factor", 1.0), base["friction"], base["restitution"]))
+             Contacts.of(base))
     if found != own:
         raise SystemExit(f"from: {args.from_} is the bed of {found}, not of (preset, case, u*, seed, default contacts) {own}")
     O.load(os.path.join(args.from_, "bed.yade.gz"))

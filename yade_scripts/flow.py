@@ -21,11 +21,6 @@ PROFILE_SLICE_D = 0.5     # slice thickness of the in-bed profiles, d
 PROFILE_ABOVE_D = 4.0     # profiles reach this many d above the bed surface
 
 
-def bed_contacts(bed):
-    """The engines.contacts.Contacts a bed record was settled with (older beds: the default modulus)."""
-    return Contacts(bed.get("young_factor", 1.0), bed["friction"], bed["restitution"])
-
-
 def check_bed(folder, case, contacts=Contacts()):
     """The bed record of ``folder``; SystemExit naming what is wrong if the bed is missing, not
     settled or of another case or other contacts. Reads only."""
@@ -45,8 +40,8 @@ def check_bed(folder, case, contacts=Contacts()):
     if (bed["case"]["case"], bed["case"]["convention"], bed["case"]["u_star"]) != (case.case, case.convention, case.u_star):
         raise SystemExit(f"bed: {path} belongs to case {bed['case']['case']} ({bed['case']['convention']}, u* = "
                          f"{bed['case']['u_star']:g} m/s), not case {case.case} ({case.convention}, u* = {case.u_star:g} m/s)")
-    if bed_contacts(bed) != contacts:
-        raise SystemExit(f"bed: {path} has the contacts {bed_contacts(bed)}, not {contacts}")
+    if Contacts.of(bed) != contacts:
+        raise SystemExit(f"bed: {path} has the contacts {Contacts.of(bed)}, not {contacts}")
     return bed
 
 
@@ -211,7 +206,7 @@ PROFILE_DECAY_D = 6.0     # the decay depth is looked for this many d below the 
 def install(case, bed, surface, p_plus, iter_period, **options):
     """Replace the bed's engines by the flow run's; returns the coupling parameters."""
     hydro = hydro_params(case, bed, surface, p_plus, iter_period=iter_period, **options)
-    O.engines = scene.engines(coupling.runner(hydro, iter_period), restitution=bed_contacts(bed).restitution)
+    O.engines = scene.engines(coupling.runner(hydro, iter_period), restitution=bed["restitution"])
     return hydro
 
 

@@ -25,13 +25,14 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))
 from analysis import layout  # noqa: E402
 from yade_scripts import params  # noqa: E402  (pure Python: checked before YADE starts)
+from engines.contacts import Contacts  # noqa: E402
 
 TABLE_LINE = sys.argv[1] if len(sys.argv) > 1 else (os.environ.get("YADE_BATCH") or None)
 try:
     CHECKED = params.check(layout.row(TABLE_LINE) if TABLE_LINE else {})
 except (ValueError, OSError) as error:
     sys.exit(f"error: {error}")
-CONTACTS = params.run_contacts(CHECKED)      # the bed's contacts, which choose the bed
+CONTACTS = Contacts.of(CHECKED)      # the bed's contacts, which choose the bed
 
 from yade_scripts import flow, preemption, scene  # noqa: E402  (imports YADE)
 from analysis.layout import bed_folder, preset, run_folder  # noqa: E402

@@ -87,11 +87,6 @@ def run_case(values):
     return units.case(values["case"], values["convention"], values["u_star"] or None)
 
 
-def run_contacts(values):
-    """The engines.contacts.Contacts of a checked parameter set (they choose its bed)."""
-    return Contacts(float(values["young_factor"]), float(values["friction"]), float(values["restitution"]))
-
-
 def max_iter_period(c, contacts=Contacts()):
     """Largest refresh period (steps) with h <= tau_drag in the densest bed (STABILITY_MARGIN of 2 tau)."""
     tau = forces.drag_response_time(c.d, c.rho_grain, 1 - PHI_MAX, forces.Fluid(c.rho_fluid, c.rho_fluid * c.nu))
@@ -107,7 +102,7 @@ def check(row):
     for name, p in SPEC.items():
         if not p.ok(values[name]):
             raise ValueError(f"{name}: {values[name]!r} not allowed ({p.allowed})")
-    limit = max_iter_period(run_case(values), run_contacts(values))
+    limit = max_iter_period(run_case(values), Contacts.of(values))
     if values["iter_period"] > limit:
         raise ValueError(f"iter_period: {values['iter_period']} breaks the drag's explicit-stability limit for case "
                          f"{values['case']} (allowed: 1 to {limit}, i.e. refresh <= drag response time in a packed bed)")

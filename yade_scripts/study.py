@@ -45,8 +45,7 @@ def row_preset(row):
 
 def bed_of(row):
     """(preset, case, seed, u_star, contacts) of the bed a table row runs on."""
-    contacts = params.run_contacts({k: row.get(k, params.SPEC[k].default) for k in ("young_factor", "friction", "restitution")})
-    return row_preset(row), row.get("case", 5), row.get("seed", 1), row.get("u_star", 0.0), contacts
+    return row_preset(row), row.get("case", 5), row.get("seed", 1), row.get("u_star", 0.0), Contacts.of(row)
 
 
 def base_of(bed):
