@@ -47,12 +47,12 @@ def beds(root, presets=None, case=5):
             continue
         tops = results.read_csv(path)["top_m"] / bed["case"]["d"]
         name = f"{preset}/{os.path.basename(folder)}"
-        same = [k for k, (_, _, t, top) in enumerate(found) if len(t) == len(tops) and np.array_equal(t + top, tops)]
-        if same:
-            found[same[0]][0] += f" = {name}"
+        same = next((x for x in found if np.array_equal(x[2], tops)), None)
+        if same is not None:
+            same[0] += f" = {name}"
             continue
-        found.append([name, bed, tops - tops.mean(), tops.mean()])
-    return [tuple(x[:3]) for x in found]
+        found.append([name, bed, tops])
+    return [(name, bed, tops - tops.mean()) for name, bed, tops in found]
 
 
 def area_d2(bed):
