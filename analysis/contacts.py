@@ -35,10 +35,14 @@ def markdown(out, missing):
     return "\n".join(lines + stored.left_out(missing)) + "\n"
 
 
+def figure(out):
+    return sensitivity.figure(out, TITLE)
+
+
 def section(root, folder, table=TABLE):
     """The contact table's markdown (and fig_contacts in ``folder``), or "" without a complete pair."""
     out, missing = sensitivity.rows(table, root)
     if not out:
         return ""
-    save(sensitivity.figure(out, TITLE), folder, "fig_contacts")
+    save(figure(out), folder, "fig_contacts")
     return markdown(out, missing)

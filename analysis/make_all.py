@@ -18,7 +18,7 @@ from analysis import contacts, figures, layout, report, results, runs as stored,
 STUDIES = {"shields": ("The Shields threshold the model predicts (analysis/shields.py)", shields.rows, shields.markdown,
                        shields.figure, "fig_shields"),
            "contacts": ("", sensitivity.rows, contacts.markdown,          # its markdown has its own heading
-                        lambda out: sensitivity.figure(out, contacts.TITLE), "fig_contacts")}
+                        contacts.figure, "fig_contacts")}
 
 
 def study_section(preset_name, root, table, out):
