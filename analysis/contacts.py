@@ -9,20 +9,17 @@ writes the table and fig_contacts into results/convergence/.
 """
 import os
 
-import numpy as np
-
-from analysis import runs as stored, sensitivity
+from analysis import runs as stored, sensitivity, steady
 from analysis.layout import TABLES
 from analysis.style import save
 
 TABLE = os.path.join(TABLES, "contacts.table")
-Z95 = 1.959963984540054
 TITLE = "Case 5 contacts: ratio to the default bed's run"
 
 
 def ratio_interval(r):
     """The 95 % half-width of a row's ratio, from the two runs' standard errors."""
-    return Z95 * r["ratio"] * np.hypot(r["stderr"] / r["value"], r["base_stderr"] / r["base"])
+    return steady.ratio_half_width(r["value"], r["stderr"], r["base"], r["base_stderr"])
 
 
 def markdown(out, missing):

@@ -20,6 +20,7 @@ INITIAL_T_PLUS = 1.0
 WINDOW_FRACTION = 1.0 / 3.0
 BLOCKS = 4
 RESOLVED_SIGMA = 2.0
+Z95 = 1.959963984540054    # the normal distribution's 97.5 % point
 WINDOW_TEXT = ("steady value = mean of v_t+ over the last third of the run, never before the ramp ends; "
                "spread = its standard deviation there; stderr = standard error of the means of four blocks "
                "of that window; initial value = mean |v_t+| over t+ <= 1; trend rising/falling = steady value "
@@ -57,3 +58,8 @@ def steady(t, v, ramp_t_plus=20.0):
     blocks = [b.mean() for b in np.array_split(w, BLOCKS)]
     initial = float(np.mean(np.abs(v[t <= INITIAL_T_PLUS])))
     return Steady(float(w.mean()), float(w.std()), float(np.std(blocks, ddof=1) / np.sqrt(BLOCKS)), start, initial)
+
+
+def ratio_half_width(value, stderr, base, base_stderr):
+    """The 95 % half-width of value / base, from the two standard errors (independent runs)."""
+    return Z95 * value / base * np.hypot(stderr / value, base_stderr / base)

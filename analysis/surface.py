@@ -34,16 +34,16 @@ BOOTSTRAP = 200            # resamples of the beds for the median's interval
 def beds(root, presets=None, case=5):
     """[(name, bed record, column tops / d less their mean)] of every bed of ``case`` (at its own
     friction velocity: not the Shields sweep's) with a surface.csv. Each set of grains counts once:
-    a bed derived from another (other contacts, the same grains) and a bed whose column tops repeat
-    one already read (the contacts preset's seed-1 bed is the quick one, bit for bit) are skipped, the
-    copy's name added to the first's."""
+    a bed derived from another (other contacts, the same grains), a bed settled on past rest (the same
+    bed later, preset quicklong) and a bed whose column tops repeat one already read (the contacts
+    preset's seed-1 bed is the quick one, bit for bit) are skipped, the copy's name added to the first's."""
     found = []
     for path in sorted(glob.glob(os.path.join(root, "*", "beds", "*", "surface.csv"))):
         folder = os.path.dirname(path)
         preset = os.path.basename(os.path.dirname(os.path.dirname(folder)))
         bed = results.read_json(os.path.join(folder, "bed.json"))
         if (presets and preset not in presets) or bed["case"]["case"] != case or "derived_from" in bed or \
-                bed["case"]["u_star"] != units.case(case, bed["case"]["convention"]).u_star:
+                bed.get("extra_t_plus", 0) > 0 or bed["case"]["u_star"] != units.case(case, bed["case"]["convention"]).u_star:
             continue
         tops = results.read_csv(path)["top_m"] / bed["case"]["d"]
         name = f"{preset}/{os.path.basename(folder)}"

@@ -99,3 +99,18 @@ def test_a_derived_bed_needs_other_contacts_and_its_own_base(one_go, tmp_path):
                            cwd=REPO, capture_output=True, text=True, timeout=600)
     assert other.returncode != 0 and "from: " in other.stderr and "not of (preset, case, u*, seed" in other.stderr
     assert not (tmp_path / "y" / "bed.json").exists()
+
+
+def test_a_preset_chooses_its_pre_settling_and_bad_input_is_refused(tmp_path):
+    soft = subprocess.run([PYTHON, "yade_scripts/build_bed.py", "--preset", "quicksoft", "--case", "5", "--seed", "1",
+                           "--max-t-plus", "0.5", "--out", str(tmp_path / "soft")], cwd=REPO, capture_output=True,
+                          text=True, timeout=600, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    assert soft.returncode != 0 and "not settled" in soft.stderr
+    bed = results.read_json(os.path.join(tmp_path, "soft", "bed.json"))
+    assert bed["status"] == "not settled" and bed["presettle"] == 10 and bed["soft_until_t_plus"] is None
+    assert bed["settle"]["steps"] == round(0.5 / bed["dt_plus"] / 10)       # a 10 times longer step
+    for extra, message in ((["--preset", "huge"], "error: preset: 'huge' not allowed (smoke, quick"),
+                           (["--presettle", "0"], "error: presettle: 0 not allowed (1 to 20)")):
+        bad = build(tmp_path / "bad", *extra)
+        assert bad.returncode == 2 and bad.stderr.strip().splitlines()[-1].startswith(message), bad.stderr[-500:]
+    assert not (tmp_path / "bad").exists()

@@ -79,9 +79,9 @@ def parse(argv):
                    help="derive the bed from the settled default-contact bed in BASE (built first if missing)")
     p.add_argument("--medium", choices=("fluid", "vacuum"), default="fluid")
     p.add_argument("--vacuum-damping", type=float, default=0.6, help="numerical damping in vacuum")
-    p.add_argument("--presettle", type=int, default=1,
+    p.add_argument("--presettle", type=int, default=None,
                    help="settle first with grains K^2 times softer and a K times longer step, until at rest, then "
-                        "with the real contacts until at rest again (1: off)")
+                        "stiffen them in stages and settle until at rest again (1: off; default: the preset's)")
     p.add_argument("--damping", type=float, default=0.0,
                    help="numerical damping in fluid until first at rest, then off until at rest again (0-0.9)")
     p.add_argument("--cloud", choices=CLOUDS, default=CLOUDS[0], help="how the initial cloud is drawn")
@@ -102,6 +102,9 @@ def parse(argv):
     p.add_argument("--threads", type=int, default=1, help="OpenMP threads (more than 1: the bed is not bitwise reproducible)")
     p.add_argument("--out", required=True, help="folder for bed.yade.gz and bed.json")
     a = p.parse_args(argv)
+    if a.preset not in PRESETS:
+        p.exit(2, f"error: preset: {a.preset!r} not allowed ({', '.join(PRESETS)})\n")
+    a.presettle = preset(a.preset).presettle if a.presettle is None else a.presettle
     for name in ("u_star", "young_factor", "friction", "restitution"):
         if not params.SPEC[name].ok(getattr(a, name)):
             p.exit(2, f"error: {name.replace('_', '-')}: {getattr(a, name)} not allowed ({params.SPEC[name].allowed})\n")

@@ -96,13 +96,16 @@ def collapse_text():
 
 
 SETTLING_P_PLUS = (1.4, 3.6)
+SETTLING_PRESETS = ("quicklong", "quicksoft")
 
 
 def settling_text():
-    """The quick runs at P+ = 1.4 and 3.6 on beds settled 20 t+ longer than the rest criterion
-    asks (preset quicklong): beside the quick preset's own runs on the beds as accepted."""
-    return table("settling", "quick runs on the quick beds settled 20 t+ longer once at rest",
-                 [run_line(5, p, "quicklong", 1) for p in SETTLING_P_PLUS])
+    """The quick runs at P+ = 1.4 and 3.6 on the quick beds of seeds 1-3 settled otherwise, beside
+    the quick preset's own runs on the beds as the rest criterion accepts them: settled 20 t+
+    longer (preset quicklong), and pre-settled soft, the large beds' method (preset quicksoft)."""
+    return table("settling", "quick runs on the quick beds settled 20 t+ longer once at rest, and pre-settled soft",
+                 [f"{name}_" + run_line(5, p, name, seed) for name in SETTLING_PRESETS for seed in (1,) + ENSEMBLE_SEEDS
+                  for p in SETTLING_P_PLUS])
 
 
 def coupled_text():

@@ -1,0 +1,98 @@
+"""Does how a bed settled change its runs? (issue 17) The quick beds settled 20 t+ longer once
+at rest (preset quicklong) and pre-settled soft, the large beds' method (preset quicksoft),
+against the quick preset's beds as the rest criterion accepts them, seed by seed.
+
+    /usr/bin/python3 -m analysis.bed_methods [--results reference] [--out DIR]
+
+The runs of yade_scripts/settling.table, each against the quick run of the same P+ and seed:
+the same cloud settled otherwise, so a ratio is the method's effect on that bed, and the
+spread of the ratios over the seeds says how much of it is the method and how much chance.
+Per method and P+: the mean of the seeds' ratios with its standard error over the seeds.
+The beds themselves are tabled by analysis/beds.py. Writes DIR/bed_methods.md
+(default results/bed_methods/).
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+from analysis import beds, figures, results, runs as stored, steady
+from analysis.layout import TABLES, bed_folder, read as read_table, run_folder
+
+TABLE = os.path.join(TABLES, "settling.table")
+BASE = "quick"
+
+
+def base_description(row):
+    return f"case{row['case']}_P{row['P_plus']:g}_seed{row['seed']}"
+
+
+def rows(root, table=TABLE):
+    """([one dict per run with its quick run], [runs left out, why])."""
+    out, missing = [], []
+    for r in read_table(table):
+        run, status = stored.load_run(run_folder(root, r["preset"], r["description"]))
+        base, base_status = stored.load_run(run_folder(root, BASE, base_description(r)))
+        if run is None or base is None:
+            missing.append(f"{r['description']} ({status if run is None else 'quick ' + base_status})")
+            continue
+        s, b = figures.steady_of(run), figures.steady_of(base)
+        out.append(dict(method=r["preset"], p_plus=r["P_plus"], seed=r["seed"], value=s.value, stderr=s.stderr,
+                        base=b.value, base_stderr=b.stderr, ratio=s.value / b.value,
+                        half_width=steady.ratio_half_width(s.value, s.stderr, b.value, b.stderr),
+                        resolved=s.resolved and b.resolved))
+    return out, missing
+
+
+def summary(out):
+    """{(method, P+): (mean ratio over the seeds, its standard error, seeds)}."""
+    groups = {}
+    for r in out:
+        groups.setdefault((r["method"], r["p_plus"]), []).append(r["ratio"])
+    return {k: (float(np.mean(v)), float(np.std(v, ddof=1) / np.sqrt(len(v))) if len(v) > 1 else float("nan"), len(v))
+            for k, v in groups.items()}
+
+
+def markdown(out, missing, bed_rows):
+    lines = ["# Bed-building methods against their runs (issue 17)", "", "## The beds", "", beds.markdown(bed_rows),
+             "## Runs: steady v_t+ on each bed against the quick bed of the same seed", "",
+             "| method | P+ | seed | steady v_t+ | quick bed | ratio (95 %) |", "|---|---|---|---|---|---|"]
+    for r in out:
+        flag = "" if r["resolved"] else " (not resolved)"
+        lines.append(f"| {r['method']} | {r['p_plus']:g} | {r['seed']} | {r['value']:.3g} +- {r['stderr']:.2g} | "
+                     f"{r['base']:.3g} +- {r['base_stderr']:.2g} | {r['ratio']:.3g} +- {r['half_width']:.2g}{flag} |")
+    lines += ["", "| method | P+ | mean ratio over the seeds | its standard error | seeds |", "|---|---|---|---|---|"]
+    for (method, p), (mean, se, n) in summary(out).items():
+        lines.append(f"| {method} | {p:g} | {mean:.3g} | {se:.2g} | {n} |")
+    return "\n".join(lines + stored.left_out(missing)) + "\n"
+
+
+def bed_folders(root, table=TABLE):
+    """The beds of the table's runs and of the quick runs they are compared with, where built."""
+    wanted = sorted({(r["preset"], r["case"], r["seed"]) for r in read_table(table)} |
+                    {(BASE, r["case"], r["seed"]) for r in read_table(table)})
+    folders = [bed_folder(root, *w) for w in wanted]
+    return [f for f in folders if os.path.exists(os.path.join(f, "bed.json"))]
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--results", default="results")
+    p.add_argument("--out", default=None, help="folder for bed_methods.md (default RESULTS/bed_methods)")
+    p.add_argument("--table", default=TABLE)
+    a = p.parse_args(argv)
+    out, missing = rows(a.results, a.table)
+    if not out:
+        print(f"error: bed methods: no complete pair of runs under {a.results} ({len(missing)} left out)", file=sys.stderr)
+        return 1
+    folder = a.out or os.path.join(a.results, "bed_methods")
+    os.makedirs(folder, exist_ok=True)
+    text = markdown(out, missing, [beds.row(f) for f in bed_folders(a.results, a.table)])
+    results.atomic_write(os.path.join(folder, "bed_methods.md"), text)
+    print(text, end="")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
