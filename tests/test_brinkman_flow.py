@@ -11,7 +11,6 @@ from analysis import penetration, results
 from engines import coupling, units
 from tests import yade_env  # noqa: F401
 from tests.conftest import REPO
-from yade import O
 from yade_scripts import flow, scene
 from analysis.layout import bed_folder, run_folder
 

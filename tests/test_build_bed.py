@@ -1,7 +1,6 @@
 """yade_scripts/build_bed.py on the smoke preset, headless: a bed stopped "not settled" goes on
 to the bed built in one go, bit for bit; damped settling ends undamped; the column tops agree
 with bed.json's surfaces."""
-import json
 import os
 import subprocess
 

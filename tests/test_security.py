@@ -4,7 +4,6 @@ import shutil
 import subprocess
 import time
 
-import pytest
 
 from analysis import results
 from tests import sockets

@@ -4,7 +4,6 @@ On the same spheres and the same prescribed profile, with the HydroForceEngine d
 lift off and slice sampling, the force our engine computes for each sphere equals what
 HydroForceEngine applies, and so do the slice concentrations."""
 import numpy as np
-import pytest
 
 from tests import yade_env as Y
 from yade import O, pack, utils, Vector3, HydroForceEngine, ForceResetter

@@ -4,7 +4,7 @@ import os
 import numpy as np
 
 from yade_scripts import scene
-from yade import O, utils, Vector3
+from yade import O, utils
 
 from engines import coupling, units
 
