@@ -31,7 +31,6 @@ class Preset:
     slurm_mem: str = "4G"             # memory of a task (a 6 380-sphere bed's process: 0.29 GB; ~45 kB a sphere)
     extra_settle_t_plus: float = 0.0  # beds settle this much longer once at rest (build_bed.py --extra-t-plus)
     presettle: int = 1                # beds settle first with grains K^2 softer on a K times longer step (--presettle)
-    bed_threads: int = 1              # threads a bed is built with here (1: bitwise reproducible from its seed)
 
     def metres(self, case):
         """(length, width, depth) in m for a engines.units.Case."""
@@ -48,7 +47,7 @@ PRESETS = {p.name: p for p in (
     Preset("quick", "d", 10.0, 6.0, 6.0, 30.0, "quick.table", slurm_time="00:30:00"),
     Preset("study", "d", 12.0, 8.0, 8.0, 60.0, "study.table"),
     Preset("paper", "wall", 400.0, 100.0, 32.0, 100.0, "paper.table", slurm_time="12:00:00", slurm_threads=8,
-           slurm_signal_lead_s=1800, slurm_mem="16G", presettle=SOFT, bed_threads=2),
+           slurm_signal_lead_s=1800, slurm_mem="16G", presettle=SOFT),
     # (5 t+ of 136 000 spheres on 8 threads: ~22 min, docs/benchmarks.md)
     # the sensitivity study (issue 7): the quick cell (its own folder, the same bed for the same seed),
     # twice as long and wide, or with a bed twice as deep
@@ -60,10 +59,10 @@ PRESETS = {p.name: p for p in (
     # the quick beds pre-settled soft (the large beds' method): does it give other runs? (issue 17)
     Preset("quicksoft", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", presettle=SOFT),
     # larger cells at the quick depth (issues 12 and 17): 4, 16 and 64 times the quick cell's area;
-    # the beds past 1 600 spheres pre-settle soft, the two largest on both cores (docs/benchmarks.md)
+    # the beds past 1 600 spheres pre-settle soft (docs/benchmarks.md)
     Preset("cell20", "d", 20.0, 12.0, 6.0, 30.0, "convergence.table"),
-    Preset("cell40", "d", 40.0, 24.0, 6.0, 30.0, "convergence.table", presettle=SOFT, bed_threads=2),
-    Preset("cell80", "d", 80.0, 48.0, 6.0, 30.0, "convergence.table", presettle=SOFT, bed_threads=2),
+    Preset("cell40", "d", 40.0, 24.0, 6.0, 30.0, "convergence.table", presettle=SOFT),
+    Preset("cell80", "d", 80.0, 48.0, 6.0, 30.0, "convergence.table", presettle=SOFT),
     # deeper beds on the 20 x 12 d cell (issue 12): 12 d, and the paper's 32 wall units for Case 5 (14.5 d)
     Preset("depth12", "d", 20.0, 12.0, 12.0, 30.0, "convergence.table", presettle=SOFT),
     Preset("depth32", "d", 20.0, 12.0, 14.5, 30.0, "convergence.table", presettle=SOFT),

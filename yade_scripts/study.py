@@ -86,8 +86,7 @@ def build_beds(path, jobs, root="results"):
         folder = bed_folder(root, *bed)
         os.makedirs(folder, exist_ok=True)
         with open(os.path.join(folder, "build.log"), "a") as log:
-            code = subprocess.call([PYTHON] + bed_command(bed, root) + ["--threads", str(preset(bed[0]).bed_threads)],
-                                   stdout=log, stderr=subprocess.STDOUT)
+            code = subprocess.call([PYTHON] + bed_command(bed, root), stdout=log, stderr=subprocess.STDOUT)
         print(f"bed {os.path.relpath(folder, root)}: {'built' if code == 0 else 'FAILED'} (log {folder}/build.log)",
               flush=True)
         return code
