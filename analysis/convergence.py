@@ -3,8 +3,12 @@ extrapolated to the paper's domain.
 
     /usr/bin/python3 -m analysis.convergence [--results results] [--p-plus 3.6]
 
-Reads the complete runs of the quick preset and of the cell presets (analysis/layout.py:
-cell20, cell40, cell80; Case 5), groups them by cell area and P+, and fits
+Reads the complete Case 5 runs of two ladders of cell presets at the quick depth, each of beds
+built one way (analysis/layout.py): settled with the real contacts throughout (quick, cell20),
+and pre-settled soft (quicksoft, cell20soft, cell40, cell80: grains 100 times softer on a 10
+times longer step until at rest, then stiffened; the way the large beds are built, and a bed
+of its own, 1-2 % denser, docs/physics.md). Within each ladder it groups the runs by cell area
+and P+ and fits
 
     v_t+(A) = v_inf + b / sqrt(A)                                                    (C1)
 
@@ -14,8 +18,8 @@ finite-size term of a quantity set by fluctuations of N ~ A grains. The paper's 
 400 x 100 wall units, is A = 40 000 / d+^2 d^2 (8 264 d^2 for Case 5); the extrapolated
 value there and at A -> infinity come with 95 % intervals from the fit's covariance, scaled
 up by the reduced chi-square where the areas scatter more than their sigmas (Birge ratio). With the depth presets
-(depth12, depth32: the 20 x 12 d cell 12 d and 14.5 d deep) it also tabulates v_t+ against
-bed depth at each P+, and (analysis/contacts.py) v_t+ on beds of other contacts against the
+(depth12, depth32: the 20 x 12 d cell 12 d and 14.5 d deep, pre-settled soft) it also tabulates
+v_t+ against bed depth at each P+, against cell20soft's 6 d bed, and (analysis/contacts.py) v_t+ on beds of other contacts against the
 default bed's. Writes results/convergence/convergence.md, fig_convergence and fig_contacts (png|pdf).
 """
 import argparse
@@ -29,8 +33,9 @@ from scipy import stats
 from analysis import contacts, figures, layout, reference, results, runs as stored
 from analysis.style import plt, save
 
-CELL_PRESETS = ("quick", "cell20", "cell40", "cell80")
-DEPTH_PRESETS = ("cell20", "depth12", "depth32")     # 6, 12 and 14.5 d (32 wall units) on 20 x 12 d
+LADDERS = (("settled with the real contacts", ("quick", "cell20")),
+           ("pre-settled soft (K = 10)", ("quicksoft", "cell20soft", "cell40", "cell80")))
+DEPTH_PRESETS = ("cell20soft", "depth12", "depth32")     # 6, 12 and 14.5 d (32 wall units) on 20 x 12 d, soft
 
 
 @dataclass(frozen=True)
@@ -79,10 +84,10 @@ def preset_points(root, p_plus, presets, case=5):
     return out
 
 
-def points(root, p_plus, case=5):
-    """[(area in d^2, mean steady v_t+, its sigma, beds)] of the cell presets' runs at this P+."""
+def points(root, p_plus, presets, case=5):
+    """[(area in d^2, mean steady v_t+, its sigma, beds)] of a ladder's runs at this P+."""
     return [(layout.PRESETS[name].length * layout.PRESETS[name].width, v, s, n)
-            for name, _, v, s, n in preset_points(root, p_plus, CELL_PRESETS, case)]
+            for name, _, v, s, n in preset_points(root, p_plus, presets, case)]
 
 
 def depth_markdown(p_plus, pts):
@@ -90,15 +95,16 @@ def depth_markdown(p_plus, pts):
     if not pts:
         return ""
     deepest = max(pts, key=lambda x: x[1])
-    lines = [f"### Bed depth, 20 x 12 d cell, P+ = {p_plus:g}", "",
+    lines = [f"### Bed depth, 20 x 12 d cell, pre-settled soft, P+ = {p_plus:g}", "",
              "| preset | bed depth H+ | beds | steady v_t+ | sigma | against the deepest |", "|---|---|---|---|---|---|"]
     lines += [f"| {name} | {h:.1f} | {n} | {v:.4g} | {s:.2g} | {v / deepest[2]:.3g} |" for name, h, v, s, n in
               sorted(pts, key=lambda x: x[1])]
     return "\n".join(lines + [""])
 
 
-def markdown(p_plus, pts, result, d_plus):
-    lines = [f"## P+ = {p_plus:g}", "", "| cell area, d^2 | beds | steady v_t+ | sigma of the mean |", "|---|---|---|---|"]
+def markdown(title, p_plus, pts, result, d_plus):
+    lines = [f"### {title[0].upper() + title[1:]}, P+ = {p_plus:g}", "", "| cell area, d^2 | beds | steady v_t+ | sigma of the mean |",
+             "|---|---|---|---|"]
     lines += [f"| {a:g} | {n} | {v:.4g} | {s:.2g} |" for a, v, s, n in pts]
     if isinstance(result, str):
         return "\n".join(lines + ["", result, ""])
@@ -119,27 +125,32 @@ def main(argv):
     text, fig = ["# Convergence of v_t+ with the cell's area (Case 5)", ""], plt.subplots(figsize=(4.2, 3.2))
     found = False
     for p_plus in a.p_plus or (1.4, 3.6, 7.1):
-        pts = points(a.results, p_plus)
-        if not pts:
-            continue
-        found = True
-        try:
-            result = fit([x[0] for x in pts], [x[1] for x in pts], [x[2] for x in pts])
-        except ValueError as e:
-            result = str(e)
-        text.append(markdown(p_plus, pts, result, d_plus))
-        text.append(depth_markdown(p_plus, preset_points(a.results, p_plus, DEPTH_PRESETS)))
-        areas = np.array([x[0] for x in pts])
-        line = fig[1].errorbar(areas ** -0.5, [x[1] for x in pts], yerr=[2 * x[2] for x in pts], fmt="o",
-                               label=f"$P_+$ = {p_plus:g}")
-        if not isinstance(result, str):
-            xs = np.linspace(0, areas.min() ** -0.5, 20)
-            fig[1].plot(xs, result.v_inf + result.b * xs, "-", lw=0.8, color=line[0].get_color())
+        section = []
+        for k, (title, presets) in enumerate(LADDERS):
+            pts = points(a.results, p_plus, presets)
+            if not pts:
+                continue
+            try:
+                result = fit([x[0] for x in pts], [x[1] for x in pts], [x[2] for x in pts])
+            except ValueError as e:
+                result = str(e)
+            section.append(markdown(title, p_plus, pts, result, d_plus))
+            areas = np.array([x[0] for x in pts])
+            line = fig[1].errorbar(areas ** -0.5, [x[1] for x in pts], yerr=[2 * x[2] for x in pts], fmt="os"[k],
+                                   mfc="none" if k else None, label=f"$P_+$ = {p_plus:g}, {title}")
+            if not isinstance(result, str):
+                xs = np.linspace(0, areas.min() ** -0.5, 20)
+                fig[1].plot(xs, result.v_inf + result.b * xs, "-", lw=0.8, color=line[0].get_color())
+        depth = depth_markdown(p_plus, preset_points(a.results, p_plus, DEPTH_PRESETS))
+        if section or depth:
+            found = True
+            text += [f"## P+ = {p_plus:g}", ""] + section + [depth]
     folder = os.path.join(a.results, "convergence")
     os.makedirs(folder, exist_ok=True)
     text.append(contacts.section(a.results, folder))
     if not found and not text[-1]:
-        print(f"error: no Case 5 run of {', '.join(CELL_PRESETS + ('contacts',))} under {a.results}", file=sys.stderr)
+        names = [n for _, presets in LADDERS for n in presets] + ["contacts"]
+        print(f"error: no Case 5 run of {', '.join(names)} under {a.results}", file=sys.stderr)
         return 1
     ax = fig[1]
     ax.axvline(reference.paper_area(d_plus) ** -0.5, color="0.5", lw=0.6, ls=":", label="the paper's domain")

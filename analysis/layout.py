@@ -61,6 +61,7 @@ PRESETS = {p.name: p for p in (
     # larger cells at the quick depth (issues 12 and 17): 4, 16 and 64 times the quick cell's area;
     # the beds past 1 600 spheres pre-settle soft (docs/benchmarks.md)
     Preset("cell20", "d", 20.0, 12.0, 6.0, 30.0, "convergence.table"),
+    Preset("cell20soft", "d", 20.0, 12.0, 6.0, 30.0, "convergence.table", presettle=SOFT),   # the soft ladder's rung
     Preset("cell40", "d", 40.0, 24.0, 6.0, 30.0, "convergence.table", presettle=SOFT),
     Preset("cell80", "d", 80.0, 48.0, 6.0, 30.0, "convergence.table", presettle=SOFT),
     # deeper beds on the 20 x 12 d cell (issue 12): 12 d, and the paper's 32 wall units for Case 5 (14.5 d)

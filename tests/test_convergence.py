@@ -34,27 +34,29 @@ def test_two_areas_are_refused_by_name():
 
 def test_points_group_runs_by_cell_and_the_report_names_the_extrapolation(tmp_path):
     root = str(tmp_path)
-    for preset, area, seeds in (("quick", 60.0, (1, 2)), ("cell20", 240.0, (1, 2)), ("cell40", 960.0, (1,))):
+    for preset, area, seeds in (("quicksoft", 60.0, (1, 2)), ("cell20soft", 240.0, (1, 2)), ("cell40", 960.0, (1,)),
+                                ("quick", 60.0, (1,)), ("cell20", 240.0, (1,))):
         for seed in seeds:
             synthetic.write_run(root, preset, 5, 3.6, 0.4 + 6.0 / np.sqrt(area) + 0.01 * seed, bed_seed=seed, seed=seed)
-    pts = convergence.points(root, 3.6)
-    assert [(a, n) for a, _, _, n in pts] == [(60.0, 2), (240.0, 2), (960.0, 1)]
+    real, soft = (ladder for _, ladder in convergence.LADDERS)
+    assert [(a, n) for a, _, _, n in convergence.points(root, 3.6, soft)] == [(60.0, 2), (240.0, 2), (960.0, 1)]
+    assert [(a, n) for a, _, _, n in convergence.points(root, 3.6, real)] == [(60.0, 1), (240.0, 1)]   # never mixed
     assert convergence.main(["--results", root, "--p-plus", "3.6"]) == 0
     text = open(tmp_path / "convergence" / "convergence.md").read()
-    assert "at the paper's domain" in text and "P+ = 3.6" in text
+    assert text.count("at the paper's domain") == 1 and "the fit needs three" in text and "P+ = 3.6" in text
 
 
 def test_depth_runs_are_tabulated_against_the_deepest_bed(tmp_path):
     root = str(tmp_path)
-    for preset, depth, v in (("cell20", 13.0, 1.2), ("depth12", 26.0, 1.0), ("depth32", 32.0, 0.8)):
+    for preset, depth, v in (("cell20soft", 13.0, 1.2), ("depth12", 26.0, 1.0), ("depth32", 32.0, 0.8)):
         synthetic.write_run(root, preset, 5, 3.6, v, bed_depth=depth)
     synthetic.write_run(root, "cell40", 5, 3.6, 1.1)
     pts = convergence.preset_points(root, 3.6, convergence.DEPTH_PRESETS)
-    assert [(name, h) for name, h, _, _, _ in pts] == [("cell20", 13.0), ("depth12", 26.0), ("depth32", 32.0)]
+    assert [(name, h) for name, h, _, _, _ in pts] == [("cell20soft", 13.0), ("depth12", 26.0), ("depth32", 32.0)]
     assert convergence.main(["--results", root, "--p-plus", "3.6"]) == 0
     text = open(tmp_path / "convergence" / "convergence.md").read()
-    row = next(line for line in text.splitlines() if line.startswith("| cell20 |"))
-    assert row.endswith(f"| {pts[0][2] / pts[2][2]:.3g} |") and "Bed depth, 20 x 12 d cell, P+ = 3.6" in text
+    row = next(line for line in text.splitlines() if line.startswith("| cell20soft |"))
+    assert row.endswith(f"| {pts[0][2] / pts[2][2]:.3g} |") and "Bed depth, 20 x 12 d cell, pre-settled soft, P+ = 3.6" in text
 
 
 def test_contact_variants_are_tabulated_against_the_default_bed_with_intervals(tmp_path):
