@@ -81,16 +81,17 @@ def harvest(results_root, presets=None, reference=layout.REFERENCE):
                 _copy(files, folder, target)
                 report["added"].append(name)
             if kind == "beds":
-                _copy_extras(folder, target, derived="derived_from" in meta)
+                _copy_extras(folder, target, scene="derived_from" not in meta and layout.PRESETS[preset].keep_scenes)
     return report
 
 
-def _copy_extras(folder, target, limit=True, derived=False):
-    """A bed's optional files (BED_EXTRAS) that ``target`` lacks, below their size limits; not the
-    scene of a bed derived from another (build_bed.py --from remakes it from its base's)."""
+def _copy_extras(folder, target, limit=True, scene=True):
+    """A bed's optional files (BED_EXTRAS) that ``target`` lacks, below their size limits; the
+    scene only with ``scene`` (not for a bed derived from another, which build_bed.py --from
+    remakes from its base's, nor for a preset that keeps none)."""
     for name, size in BED_EXTRAS:
         path = os.path.join(folder, name)
-        if derived and name == SCENE:
+        if not scene and name == SCENE:
             continue
         if os.path.exists(path) and (not limit or os.path.getsize(path) < size) and \
                 not os.path.exists(os.path.join(target, name)):

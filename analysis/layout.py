@@ -31,6 +31,7 @@ class Preset:
     slurm_mem: str = "4G"             # memory of a task (a 6 380-sphere bed's process: 0.29 GB; ~45 kB a sphere)
     extra_settle_t_plus: float = 0.0  # beds settle this much longer once at rest (build_bed.py --extra-t-plus)
     presettle: int = 1                # beds settle first with grains K^2 softer on a K times longer step (--presettle)
+    keep_scenes: bool = True          # reference/ keeps its beds' scenes under 1 MB (analysis/archive.py)
 
     def metres(self, case):
         """(length, width, depth) in m for a engines.units.Case."""
@@ -55,9 +56,10 @@ PRESETS = {p.name: p for p in (
     Preset("wide", "d", 20.0, 12.0, 6.0, 30.0, "sensitivity.table"),
     Preset("deep", "d", 10.0, 6.0, 12.0, 30.0, "sensitivity.table"),
     # the quick beds settled 20 t+ longer once at rest: do longer-settled beds give other runs? (issue 17)
-    Preset("quicklong", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", extra_settle_t_plus=20.0),
+    # (the scenes of both not kept in reference/: their table is complete, and each bed is rebuilt in 1-4 min)
+    Preset("quicklong", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", extra_settle_t_plus=20.0, keep_scenes=False),
     # the quick beds pre-settled soft (the large beds' method): does it give other runs? (issue 17)
-    Preset("quicksoft", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", presettle=SOFT),
+    Preset("quicksoft", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", presettle=SOFT, keep_scenes=False),
     # larger cells at the quick depth (issues 12 and 17): 4, 16 and 64 times the quick cell's area;
     # the beds past 1 600 spheres pre-settle soft (docs/benchmarks.md)
     Preset("cell20", "d", 20.0, 12.0, 6.0, 30.0, "convergence.table"),

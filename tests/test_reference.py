@@ -82,11 +82,12 @@ def test_reference_runs_are_complete_clean_and_compact():
     assert max(sizes) < 5e6 and sum(sizes) < 20e6
 
 
-def test_a_bed_scene_is_kept_only_below_the_size_limit_and_not_for_a_derived_bed(tmp_path):
+def test_a_bed_scene_is_kept_only_below_the_size_limit_not_for_a_derived_bed_nor_where_the_preset_says(tmp_path):
     root, ref = tmp_path / "results", str(tmp_path / "reference")
-    for name, size, extra in (("case5_seed1", 1000, {}), ("case5_seed2", archive.SCENE_LIMIT + 1, {}),
-                              ("case5_E10_seed1", 1000, {"derived_from": {"folder": "case5_seed1"}})):
-        folder = root / "quick" / "beds" / name
+    for preset, name, size, extra in (("quick", "case5_seed1", 1000, {}), ("quick", "case5_seed2", archive.SCENE_LIMIT + 1, {}),
+                                      ("quick", "case5_E10_seed1", 1000, {"derived_from": {"folder": "case5_seed1"}}),
+                                      ("quicklong", "case5_seed1", 1000, {})):      # a preset that keeps no scenes
+        folder = root / preset / "beds" / name
         folder.mkdir(parents=True)
         results.write_json(str(folder / "bed.json"), dict(extra, status="settled"))
         (folder / archive.SCENE).write_bytes(b"x" * size)
@@ -95,6 +96,7 @@ def test_a_bed_scene_is_kept_only_below_the_size_limit_and_not_for_a_derived_bed
     assert sorted(os.listdir(os.path.join(beds, "case5_seed1"))) == ["bed.json", archive.SCENE]
     assert os.listdir(os.path.join(beds, "case5_seed2")) == ["bed.json"]
     assert os.listdir(os.path.join(beds, "case5_E10_seed1")) == ["bed.json"]
+    assert os.listdir(os.path.join(ref, "quicklong", "beds", "case5_seed1")) == ["bed.json"]
     restored = tmp_path / "fresh"
     archive.restore(str(restored), "quick", reference=ref)
     assert (restored / "quick" / "beds" / "case5_seed1" / archive.SCENE).read_bytes() == b"x" * 1000
