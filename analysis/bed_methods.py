@@ -64,7 +64,7 @@ def markdown(out, missing, bed_rows):
                      f"{r['base']:.3g} +- {r['base_stderr']:.2g} | {r['ratio']:.3g} +- {r['half_width']:.2g}{flag} |")
     lines += ["", "| method | P+ | mean ratio over the seeds | its standard error | seeds |", "|---|---|---|---|---|"]
     for (method, p), (mean, se, n) in summary(out).items():
-        lines.append(f"| {method} | {p:g} | {mean:.3g} | {se:.2g} | {n} |")
+        lines.append(f"| {method} | {p:g} | {mean:.3g} | {se:.2g} | {n} |" if n > 1 else f"| {method} | {p:g} | {mean:.3g} | - | 1 |")
     return "\n".join(lines + stored.left_out(missing)) + "\n"
 
 
@@ -88,7 +88,9 @@ def main(argv):
         return 1
     folder = a.out or os.path.join(a.results, "bed_methods")
     os.makedirs(folder, exist_ok=True)
-    text = markdown(out, missing, [beds.row(f) for f in bed_folders(a.results, a.table)])
+    named = [dict(beds.row(f), name=f"{os.path.basename(os.path.dirname(os.path.dirname(f)))}/{os.path.basename(f)}")
+             for f in bed_folders(a.results, a.table)]
+    text = markdown(out, missing, named)
     results.atomic_write(os.path.join(folder, "bed_methods.md"), text)
     print(text, end="")
     return 0

@@ -1,7 +1,7 @@
 """How the steady top-layer velocity converges with the cell's area (issue 12), and its value
 extrapolated to the paper's domain.
 
-    /usr/bin/python3 -m analysis.convergence [--results results] [--p-plus 3.6]
+    /usr/bin/python3 -m analysis.convergence [--results results] [--p-plus 3.6] [--out DIR]
 
 Reads the complete Case 5 runs of two ladders of cell presets at the quick depth, each of beds
 built one way (analysis/layout.py): settled with the real contacts throughout (quick, cell20),
@@ -119,6 +119,7 @@ def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--results", default="results")
     p.add_argument("--p-plus", type=float, action="append")
+    p.add_argument("--out", default=None, help="folder for convergence.md and the figures (default RESULTS/convergence)")
     a = p.parse_args(argv)
     from engines import units
     d_plus = units.case(5).d_plus
@@ -145,7 +146,7 @@ def main(argv):
         if section or depth:
             found = True
             text += [f"## P+ = {p_plus:g}", ""] + section + [depth]
-    folder = os.path.join(a.results, "convergence")
+    folder = a.out or os.path.join(a.results, "convergence")
     os.makedirs(folder, exist_ok=True)
     text.append(contacts.section(a.results, folder))
     if not found and not text[-1]:

@@ -47,9 +47,9 @@ PRESETS = {p.name: p for p in (
     Preset("smoke", "d", 5.0, 4.0, 3.0, 1.5, "smoke.table", ramp_t_plus=0.5, slurm_time="00:10:00"),
     Preset("quick", "d", 10.0, 6.0, 6.0, 30.0, "quick.table", slurm_time="00:30:00"),
     Preset("study", "d", 12.0, 8.0, 8.0, 60.0, "study.table"),
+    # the paper's domain: 5 t+ of 136 000 spheres on 8 threads take ~22 min (docs/benchmarks.md)
     Preset("paper", "wall", 400.0, 100.0, 32.0, 100.0, "paper.table", slurm_time="12:00:00", slurm_threads=8,
            slurm_signal_lead_s=1800, slurm_mem="16G", presettle=SOFT),
-    # (5 t+ of 136 000 spheres on 8 threads: ~22 min, docs/benchmarks.md)
     # the sensitivity study (issue 7): the quick cell (its own folder, the same bed for the same seed),
     # twice as long and wide, or with a bed twice as deep
     Preset("sens", "d", 10.0, 6.0, 6.0, 30.0, "sensitivity.table"),

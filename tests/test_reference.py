@@ -102,23 +102,25 @@ def test_a_bed_scene_is_kept_only_below_the_size_limit_not_for_a_derived_bed_nor
     assert (restored / "quick" / "beds" / "case5_seed1" / archive.SCENE).read_bytes() == b"x" * 1000
 
 
-@pytest.mark.skipif(not os.path.exists(os.path.join(layout.REFERENCE, "surface", "surface.md")), reason="no surface study")
-def test_reference_beds_regenerate_the_committed_surface_study_exactly(tmp_path):
-    from analysis import surface
-    assert surface.main(["--results", layout.REFERENCE, "--out", str(tmp_path)]) == 0
-    assert (tmp_path / "surface.md").read_text() == open(os.path.join(layout.REFERENCE, "surface", "surface.md")).read(), \
-        "regenerate with /usr/bin/python3 -m analysis.surface --results reference"
-
-
-@pytest.mark.parametrize("study, committed", [("shields", os.path.join("shields", "shields.md")),
-                                              ("contacts", os.path.join("convergence", "convergence.md"))])
-def test_reference_runs_regenerate_the_committed_study_tables_exactly(study, committed):
-    """The Shields table (analysis.shields) and the contact ratios (analysis.contacts, in convergence.md)."""
-    from analysis import contacts, sensitivity, shields
+@pytest.mark.parametrize("module, committed", [("surface", os.path.join("surface", "surface.md")),
+                                               ("convergence", os.path.join("convergence", "convergence.md")),
+                                               ("bed_methods", os.path.join("bed_methods", "bed_methods.md"))])
+def test_reference_results_regenerate_the_committed_study_exactly(module, committed, tmp_path):
+    """The surface study (from the beds alone), the convergence study with its extrapolation to
+    the paper's domain, and the bed-building methods against their runs."""
+    import importlib
     path = os.path.join(layout.REFERENCE, committed)
     if not os.path.exists(path):
         pytest.skip(f"no committed {committed}")
-    table = os.path.join(layout.TABLES, layout.PRESETS[study].table)
-    rows, markdown = (shields.rows, shields.markdown) if study == "shields" else (sensitivity.rows, contacts.markdown)
-    text = markdown(*rows(table, layout.REFERENCE))
-    assert (text in open(path).read()), f"regenerate {committed} (/usr/bin/python3 -m analysis.{'shields' if study == 'shields' else 'convergence'} --results reference)"
+    assert importlib.import_module(f"analysis.{module}").main(["--results", layout.REFERENCE, "--out", str(tmp_path)]) == 0
+    assert (tmp_path / os.path.basename(committed)).read_text() == open(path).read(), \
+        f"regenerate with /usr/bin/python3 -m analysis.{module} --results reference"
+
+
+def test_reference_runs_regenerate_the_committed_shields_table_exactly():
+    from analysis import shields
+    path = os.path.join(layout.REFERENCE, "shields", "shields.md")
+    if not os.path.exists(path):
+        pytest.skip("no committed shields.md")
+    text = shields.markdown(*shields.rows(os.path.join(layout.TABLES, "shields.table"), layout.REFERENCE))
+    assert text in open(path).read(), "regenerate shields.md (/usr/bin/python3 -m analysis.shields --results reference)"
