@@ -115,6 +115,58 @@ def markdown(title, p_plus, pts, result, d_plus):
     return "\n".join(lines)
 
 
+def study(root, p_values, d_plus):
+    """(markdown lines, [(P+, ladder index, title, points, fit or why not)], [(P+, depth points)])."""
+    text, cells, depths = [], [], []
+    for p_plus in p_values:
+        section = []
+        for k, (title, presets) in enumerate(LADDERS):
+            pts = points(root, p_plus, presets)
+            if not pts:
+                continue
+            try:
+                result = fit([x[0] for x in pts], [x[1] for x in pts], [x[2] for x in pts])
+            except ValueError as e:
+                result = str(e)
+            section.append(markdown(title, p_plus, pts, result, d_plus))
+            cells.append((p_plus, k, title, pts, result))
+        deep = preset_points(root, p_plus, DEPTH_PRESETS)
+        if deep:
+            depths.append((p_plus, deep))
+        if section or deep:
+            text += [f"## P+ = {p_plus:g}", ""] + section + [depth_markdown(p_plus, deep)]
+    return text, cells, depths
+
+
+def figure(cells, depths, d_plus):
+    """Steady v_t+ (2 sigma bars) against A^(-1/2) per ladder with its fit C1, and against bed depth."""
+    fig, (by_area, by_depth) = plt.subplots(1, 2, figsize=(7.2, 3.2))
+    colour = {}
+    for p_plus, k, title, pts, result in cells:
+        areas = np.array([x[0] for x in pts])
+        line = by_area.errorbar(areas ** -0.5, [x[1] for x in pts], yerr=[2 * x[2] for x in pts], fmt="os"[k],
+                                mfc="none" if k else None, color=colour.get(p_plus), label=f"$P_+$ = {p_plus:g}, {title}")
+        colour.setdefault(p_plus, line[0].get_color())
+        if not isinstance(result, str):
+            xs = np.linspace(0, areas.min() ** -0.5, 20)
+            by_area.plot(xs, result.v_inf + result.b * xs, "-", lw=0.8, color=colour[p_plus])
+    for p_plus, deep in depths:
+        by_depth.errorbar([x[1] for x in deep], [x[2] for x in deep], yerr=[2 * x[3] for x in deep], fmt="s-", mfc="none",
+                          color=colour.get(p_plus), label=f"$P_+$ = {p_plus:g}")
+    if not depths:
+        by_depth.text(0.5, 0.5, "no depth runs yet", transform=by_depth.transAxes, ha="center", color="0.5")
+    by_area.axvline(reference.paper_area(d_plus) ** -0.5, color="0.5", lw=0.6, ls=":", label="the paper's domain")
+    by_area.set_xlabel(r"$A^{-1/2}$ (1/d)")
+    by_depth.set_xlabel("bed depth $H_+$ (20 x 12 d cell, soft-built)")
+    for ax in (by_area, by_depth):
+        ax.set_yscale("log")
+        ax.set_ylabel(r"steady $v_{t,+}$")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=5)
+    fig.tight_layout()
+    return fig
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--results", default="results")
@@ -123,44 +175,18 @@ def main(argv):
     a = p.parse_args(argv)
     from engines import units
     d_plus = units.case(5).d_plus
-    text, fig = ["# Convergence of v_t+ with the cell's area (Case 5)", ""], plt.subplots(figsize=(4.2, 3.2))
-    found = False
-    for p_plus in a.p_plus or (1.4, 3.6, 7.1):
-        section = []
-        for k, (title, presets) in enumerate(LADDERS):
-            pts = points(a.results, p_plus, presets)
-            if not pts:
-                continue
-            try:
-                result = fit([x[0] for x in pts], [x[1] for x in pts], [x[2] for x in pts])
-            except ValueError as e:
-                result = str(e)
-            section.append(markdown(title, p_plus, pts, result, d_plus))
-            areas = np.array([x[0] for x in pts])
-            line = fig[1].errorbar(areas ** -0.5, [x[1] for x in pts], yerr=[2 * x[2] for x in pts], fmt="os"[k],
-                                   mfc="none" if k else None, label=f"$P_+$ = {p_plus:g}, {title}")
-            if not isinstance(result, str):
-                xs = np.linspace(0, areas.min() ** -0.5, 20)
-                fig[1].plot(xs, result.v_inf + result.b * xs, "-", lw=0.8, color=line[0].get_color())
-        depth = depth_markdown(p_plus, preset_points(a.results, p_plus, DEPTH_PRESETS))
-        if section or depth:
-            found = True
-            text += [f"## P+ = {p_plus:g}", ""] + section + [depth]
+    text, cells, depths = study(a.results, a.p_plus or (1.4, 3.6, 7.1), d_plus)
     folder = a.out or os.path.join(a.results, "convergence")
     os.makedirs(folder, exist_ok=True)
-    text.append(contacts.section(a.results, folder))
-    if not found and not text[-1]:
-        names = [n for _, presets in LADDERS for n in presets] + ["contacts"]
+    text = ["# Convergence of v_t+ with the cell's area and the bed's depth (Case 5)", ""] + text + \
+        [contacts.section(a.results, folder)]
+    if not (cells or depths or text[-1]):
+        names = [n for _, presets in LADDERS for n in presets] + list(DEPTH_PRESETS[1:]) + ["contacts"]
         print(f"error: no Case 5 run of {', '.join(names)} under {a.results}", file=sys.stderr)
         return 1
-    ax = fig[1]
-    ax.axvline(reference.paper_area(d_plus) ** -0.5, color="0.5", lw=0.6, ls=":", label="the paper's domain")
-    ax.set_xlabel(r"$A^{-1/2}$ (1/d)")
-    ax.set_ylabel(r"steady $v_{t,+}$")
-    ax.legend(fontsize=6)
-    fig[0].tight_layout()
     results.atomic_write(os.path.join(folder, "convergence.md"), "\n".join(text) + "\n")
-    save(fig[0], folder, "fig_convergence")
+    if cells or depths:
+        save(figure(cells, depths, d_plus), folder, "fig_convergence")
     print(f"convergence -> {folder}")
     return 0
 
