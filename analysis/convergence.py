@@ -13,7 +13,9 @@ and P+ and fits
     v_t+(A) = v_inf + b / sqrt(A)                                                    (C1)
 
 by weighted least squares, each area weighted by the variance of its mean (the bed-to-bed
-spread over its beds where it has several, else the run's own standard error): the leading
+spread over its beds where it has several; for a single bed, the ladder's pooled relative
+bed-to-bed spread, since its run's own standard error says nothing of how far another bed
+would be, or the run's standard error where that is larger): the leading
 finite-size term of a quantity set by fluctuations of N ~ A grains. The paper's domain,
 400 x 100 wall units, is A = 40 000 / d+^2 d^2 (8 264 d^2 for Case 5); the extrapolated
 value there and at A -> infinity come with 95 % intervals from the fit's covariance, scaled
@@ -35,6 +37,7 @@ from analysis.style import plt, save
 
 LADDERS = (("settled with the real contacts", ("quick", "cell20")),
            ("pre-settled soft (K = 10)", ("quicksoft", "cell20soft", "cell40", "cell80")))
+SOFT_LADDER = LADDERS[1][0]
 DEPTH_PRESETS = ("cell20soft", "depth12", "depth32")     # 6, 12 and 14.5 d (32 wall units) on 20 x 12 d, soft
 
 
@@ -84,10 +87,25 @@ def preset_points(root, p_plus, presets, case=5):
     return out
 
 
+def bed_spread(named):
+    """The pooled relative bed-to-bed standard deviation of preset_points' rows with several beds
+    (None if none has): what one bed alone may be off by, which its run's standard error is not."""
+    several = [(n - 1, (s * np.sqrt(n) / v) ** 2) for _, _, v, s, n in named if n > 1 and v > 0]
+    return float(np.sqrt(sum(k * r for k, r in several) / sum(k for k, _ in several))) if several else None
+
+
+def widened(named, spread):
+    """preset_points' rows with a single bed's sigma raised to ``spread`` times its value."""
+    return [(name, h, v, max(s, spread * v) if n == 1 and spread else s, n) for name, h, v, s, n in named]
+
+
 def points(root, p_plus, presets, case=5):
-    """[(area in d^2, mean steady v_t+, its sigma, beds)] of a ladder's runs at this P+."""
+    """([(area in d^2, mean steady v_t+, its sigma, beds)], bed spread) of a ladder's runs at this P+;
+    a single bed's sigma is the ladder's bed-to-bed spread where it has an area with several beds."""
+    named = preset_points(root, p_plus, presets, case)
+    spread = bed_spread(named)
     return [(layout.PRESETS[name].length * layout.PRESETS[name].width, v, s, n)
-            for name, _, v, s, n in preset_points(root, p_plus, presets, case)]
+            for name, _, v, s, n in widened(named, spread)], spread
 
 
 def depth_markdown(p_plus, pts):
@@ -102,10 +120,13 @@ def depth_markdown(p_plus, pts):
     return "\n".join(lines + [""])
 
 
-def markdown(title, p_plus, pts, result, d_plus):
+def markdown(title, p_plus, pts, result, d_plus, spread=None):
     lines = [f"### {title[0].upper() + title[1:]}, P+ = {p_plus:g}", "", "| cell area, d^2 | beds | steady v_t+ | sigma of the mean |",
              "|---|---|---|---|"]
     lines += [f"| {a:g} | {n} | {v:.4g} | {s:.2g} |" for a, v, s, n in pts]
+    if spread and any(n == 1 for *_, n in pts):
+        lines += ["", f"A single bed's sigma: the bed-to-bed spread of the areas with several beds, {100 * spread:.2g} % "
+                      "(pooled relative standard deviation), where its run's own standard error is smaller."]
     if isinstance(result, str):
         return "\n".join(lines + ["", result, ""])
     paper, inf = result.at(reference.paper_area(d_plus)), result.at(np.inf)
@@ -119,18 +140,18 @@ def study(root, p_values, d_plus):
     """(markdown lines, [(P+, ladder index, title, points, fit or why not)], [(P+, depth points)])."""
     text, cells, depths = [], [], []
     for p_plus in p_values:
-        section = []
+        section, spreads = [], {}
         for k, (title, presets) in enumerate(LADDERS):
-            pts = points(root, p_plus, presets)
+            pts, spread = spreads[title] = points(root, p_plus, presets)
             if not pts:
                 continue
             try:
                 result = fit([x[0] for x in pts], [x[1] for x in pts], [x[2] for x in pts])
             except ValueError as e:
                 result = str(e)
-            section.append(markdown(title, p_plus, pts, result, d_plus))
+            section.append(markdown(title, p_plus, pts, result, d_plus, spread))
             cells.append((p_plus, k, title, pts, result))
-        deep = preset_points(root, p_plus, DEPTH_PRESETS)
+        deep = widened(preset_points(root, p_plus, DEPTH_PRESETS), spreads[SOFT_LADDER][1])   # all soft-built beds
         if deep:
             depths.append((p_plus, deep))
         if section or deep:

@@ -39,8 +39,10 @@ def test_points_group_runs_by_cell_and_the_report_names_the_extrapolation(tmp_pa
         for seed in seeds:
             synthetic.write_run(root, preset, 5, 3.6, 0.4 + 6.0 / np.sqrt(area) + 0.01 * seed, bed_seed=seed, seed=seed)
     real, soft = (ladder for _, ladder in convergence.LADDERS)
-    assert [(a, n) for a, _, _, n in convergence.points(root, 3.6, soft)] == [(60.0, 2), (240.0, 2), (960.0, 1)]
-    assert [(a, n) for a, _, _, n in convergence.points(root, 3.6, real)] == [(60.0, 1), (240.0, 1)]   # never mixed
+    pts, spread = convergence.points(root, 3.6, soft)
+    assert [(a, n) for a, _, _, n in pts] == [(60.0, 2), (240.0, 2), (960.0, 1)]
+    assert [(a, n) for a, _, _, n in convergence.points(root, 3.6, real)[0]] == [(60.0, 1), (240.0, 1)]   # never mixed
+    assert pts[2][2] == pytest.approx(spread * pts[2][1])       # the single bed carries the beds' spread
     assert convergence.main(["--results", root, "--p-plus", "3.6"]) == 0
     text = open(tmp_path / "convergence" / "convergence.md").read()
     assert text.count("at the paper's domain") == 1 and "the fit needs three" in text and "P+ = 3.6" in text
@@ -74,3 +76,13 @@ def test_contact_variants_are_tabulated_against_the_default_bed_with_intervals(t
         ratio, half = (float(x) for x in row[4].split(" +- "))
         assert abs(ratio - 0.5) < 0.02 and 0 < half < 0.05
     assert (tmp_path / "convergence" / "fig_contacts.png").exists()
+
+
+def test_a_single_bed_carries_the_pooled_bed_to_bed_spread():
+    # (preset, H+, mean, sigma of the mean, beds): relative sds 0.1 (3 beds) and 0.2 (2 beds)
+    named = [("a", 15, 1.0, 0.1 / np.sqrt(3), 3), ("b", 15, 2.0, 0.4 / np.sqrt(2), 2), ("c", 15, 4.0, 0.001, 1)]
+    spread = convergence.bed_spread(named)
+    assert spread == pytest.approx(np.sqrt((2 * 0.1 ** 2 + 1 * 0.2 ** 2) / 3))
+    wide = convergence.widened(named, spread)
+    assert wide[:2] == named[:2] and wide[2][3] == pytest.approx(4.0 * spread)
+    assert convergence.bed_spread(named[2:]) is None and convergence.widened(named[2:], None) == named[2:]
