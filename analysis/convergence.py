@@ -160,30 +160,30 @@ def study(root, p_values, d_plus):
 
 
 def figure(cells, depths, d_plus):
-    """Steady v_t+ (2 sigma bars) against A^(-1/2) per ladder with its fit C1, and against bed depth."""
-    fig, (by_area, by_depth) = plt.subplots(1, 2, figsize=(7.2, 3.2))
-    colour = {}
-    for p_plus, k, title, pts, result in cells:
-        areas = np.array([x[0] for x in pts])
-        line = by_area.errorbar(areas ** -0.5, [x[1] for x in pts], yerr=[2 * x[2] for x in pts], fmt="os"[k],
-                                mfc="none" if k else None, color=colour.get(p_plus), label=f"$P_+$ = {p_plus:g}, {title}")
-        colour.setdefault(p_plus, line[0].get_color())
-        if not isinstance(result, str):
-            xs = np.linspace(0, areas.min() ** -0.5, 20)
-            by_area.plot(xs, result.v_inf + result.b * xs, "-", lw=0.8, color=colour[p_plus])
-    for p_plus, deep in depths:
-        by_depth.errorbar([x[1] for x in deep], [x[2] for x in deep], yerr=[2 * x[3] for x in deep], fmt="s-", mfc="none",
-                          color=colour.get(p_plus), label=f"$P_+$ = {p_plus:g}")
-    if not depths:
-        by_depth.text(0.5, 0.5, "no depth runs yet", transform=by_depth.transAxes, ha="center", color="0.5")
-    by_area.axvline(reference.paper_area(d_plus) ** -0.5, color="0.5", lw=0.6, ls=":", label="the paper's domain")
-    by_area.set_xlabel(r"$A^{-1/2}$ (1/d)")
-    by_depth.set_xlabel("bed depth $H_+$ (20 x 12 d cell, soft-built)")
-    for ax in (by_area, by_depth):
-        ax.set_yscale("log")
-        ax.set_ylabel(r"steady $v_{t,+}$")
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=5)
+    """A row per P+: steady v_t+ (2 sigma bars) against A^(-1/2) per ladder with its fit C1, and
+    against bed depth; linear axes, each row its own scale."""
+    p_values = sorted({c[0] for c in cells} | {d[0] for d in depths})
+    fig, axes = plt.subplots(len(p_values), 2, figsize=(7.2, 2.6 * len(p_values)), squeeze=False)
+    for (by_area, by_depth), p_plus in zip(axes, p_values):
+        for _, k, title, pts, result in (c for c in cells if c[0] == p_plus):
+            areas = np.array([x[0] for x in pts])
+            line = by_area.errorbar(areas ** -0.5, [x[1] for x in pts], yerr=[2 * x[2] for x in pts], fmt="os"[k],
+                                    mfc="none" if k else None, label=title)
+            if not isinstance(result, str):
+                xs = np.linspace(0, areas.min() ** -0.5, 20)
+                by_area.plot(xs, result.v_inf + result.b * xs, "-", lw=0.8, color=line[0].get_color())
+        for deep in (d for q, d in depths if q == p_plus):
+            by_depth.errorbar([x[1] for x in deep], [x[2] for x in deep], yerr=[2 * x[3] for x in deep], fmt="s-",
+                              mfc="none", label="20 x 12 d cell, soft-built")
+        if not any(q == p_plus for q, _ in depths):
+            by_depth.text(0.5, 0.5, "no depth runs yet", transform=by_depth.transAxes, ha="center", color="0.5")
+        by_area.axvline(reference.paper_area(d_plus) ** -0.5, color="0.5", lw=0.6, ls=":", label="the paper's domain")
+        by_area.set_xlabel(r"$A^{-1/2}$ (1/d)")
+        by_depth.set_xlabel("bed depth $H_+$")
+        for ax in (by_area, by_depth):
+            ax.set_ylabel(rf"steady $v_{{t,+}}$, $P_+$ = {p_plus:g}")
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(fontsize=5)
     fig.tight_layout()
     return fig
 
