@@ -56,7 +56,7 @@ PRESETS = {p.name: p for p in (
     Preset("wide", "d", 20.0, 12.0, 6.0, 30.0, "sensitivity.table"),
     Preset("deep", "d", 10.0, 6.0, 12.0, 30.0, "sensitivity.table"),
     # the quick beds settled 20 t+ longer once at rest: do longer-settled beds give other runs? (issue 17)
-    # (the scenes of both not kept in reference/: their table is complete, and each bed is rebuilt in 1-4 min)
+    # (the scenes of both are not kept in reference/: their table is complete, and each bed rebuilds in 1-4 min)
     Preset("quicklong", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", extra_settle_t_plus=20.0, keep_scenes=False),
     # the quick beds pre-settled soft (the large beds' method): does it give other runs? (issue 17)
     Preset("quicksoft", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", presettle=SOFT, keep_scenes=False),
@@ -69,8 +69,9 @@ PRESETS = {p.name: p for p in (
     # deeper beds on the 20 x 12 d cell (issue 12): 12 d, and the paper's 32 wall units for Case 5 (14.5 d)
     Preset("depth12", "d", 20.0, 12.0, 12.0, 30.0, "convergence.table", presettle=SOFT),
     Preset("depth32", "d", 20.0, 12.0, 14.5, 30.0, "convergence.table", presettle=SOFT),
-    # the Shields sweep (issue 15): the quick cell, a bed for every friction velocity
-    Preset("shields", "d", 10.0, 6.0, 6.0, 30.0, "shields.table"),
+    # the Shields sweep (issue 15): the quick cell, a bed for every friction velocity (the table is
+    # complete and its 12 beds rebuild in 40 min: their 4.6 MB of scenes are not kept in reference/)
+    Preset("shields", "d", 10.0, 6.0, 6.0, 30.0, "shields.table", keep_scenes=False),
     # contact parameters (issue 12): the quick cell, its seed-1 bed and beds derived from it with other contacts
     Preset("contacts", "d", 10.0, 6.0, 6.0, 30.0, "contacts.table"),
 )}

@@ -124,3 +124,9 @@ def test_reference_runs_regenerate_the_committed_shields_table_exactly():
         pytest.skip("no committed shields.md")
     text = shields.markdown(*shields.rows(os.path.join(layout.TABLES, "shields.table"), layout.REFERENCE))
     assert text in open(path).read(), "regenerate shields.md (/usr/bin/python3 -m analysis.shields --results reference)"
+
+
+def test_reference_keeps_no_scene_of_a_preset_that_keeps_none():
+    kept = glob.glob(os.path.join(layout.REFERENCE, "*", "beds", "*", archive.SCENE))
+    refused = [k for k in kept if not layout.PRESETS[k.split(os.sep)[-4]].keep_scenes]
+    assert not refused, f"scenes a preset keeps none of: {refused}"
