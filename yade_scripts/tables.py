@@ -111,8 +111,8 @@ def settling_text():
 def coupled_text():
     """The quick runs with the flow coupled both ways (profile 'coupled': P+ comes out of the
     run, so the P_plus column is unused) on the quick beds of the three seeds."""
-    lines = [f"case5_coupled_seed{seed} 5 3.6 'quick' {seed} {PRESETS['quick'].duration_t_plus:g} "
-             f"{PRESETS['quick'].ramp_t_plus:g} 'coupled'" for seed in (1,) + ENSEMBLE_SEEDS]
+    lines = [f"case5_coupled_seed{seed} 5 3.6 'coupled' {seed} {PRESETS['coupled'].duration_t_plus:g} "
+             f"{PRESETS['coupled'].ramp_t_plus:g} 'coupled'" for seed in (1,) + ENSEMBLE_SEEDS]
     return table("coupled", "the quick runs with the flow coupled both ways (P_plus unused)", lines,
                  COLUMNS + ("profile",))
 
@@ -126,11 +126,11 @@ SWEEP_T_PLUS = 200.0                    # two events a run at the default mean i
 def sweeps_text():
     """Case 5 quick runs with sweep events (issue 16): each P+ without them, and with each
     amplitude for two seeds of the event sequence, on the quick bed of seed 1."""
-    pre = PRESETS["quick"]
+    pre = PRESETS["sweeps"]
     lines = []
     for p in SWEEP_P_PLUS:
         for amplitude, seed in [(0.0, 1)] + [(a, k) for a in SWEEP_AMPLITUDES for k in SWEEP_SEEDS]:
-            lines.append(f"sweep_A{amplitude:g}_s{seed}_case5_P{p:g}_seed1 5 {p:g} 'quick' 1 {SWEEP_T_PLUS:g} "
+            lines.append(f"sweep_A{amplitude:g}_s{seed}_case5_P{p:g}_seed1 5 {p:g} 'sweeps' 1 {SWEEP_T_PLUS:g} "
                          f"{pre.ramp_t_plus:g} {amplitude:g} {seed}")
     return table("sweeps", "quick runs with sweep events: amplitude 0 and three more, two event seeds", lines,
                  COLUMNS + ("sweep_amplitude", "sweep_seed"))
