@@ -68,12 +68,14 @@ def markdown(out, missing, bed_rows):
     return "\n".join(lines + stored.left_out(missing)) + "\n"
 
 
-def bed_folders(root, table=TABLE):
-    """The beds of the table's runs and of the quick runs they are compared with, where built."""
-    wanted = sorted({(r["preset"], r["case"], r["seed"]) for r in read_table(table)} |
-                    {(BASE, r["case"], r["seed"]) for r in read_table(table)})
-    folders = [bed_folder(root, *w) for w in wanted]
-    return [f for f in folders if os.path.exists(os.path.join(f, "bed.json"))]
+def bed_rows(root, table=TABLE):
+    """analysis/beds.py's row of each bed of the table's runs and of the quick runs they are compared
+    with, where built, named preset/bed."""
+    lines = read_table(table)
+    wanted = sorted({(r["preset"], r["case"], r["seed"]) for r in lines} | {(BASE, r["case"], r["seed"]) for r in lines})
+    folders = [(w[0], bed_folder(root, *w)) for w in wanted]
+    return [dict(beds.row(f), name=f"{name}/{os.path.basename(f)}") for name, f in folders
+            if os.path.exists(os.path.join(f, "bed.json"))]
 
 
 def main(argv):
@@ -88,9 +90,7 @@ def main(argv):
         return 1
     folder = a.out or os.path.join(a.results, "bed_methods")
     os.makedirs(folder, exist_ok=True)
-    named = [dict(beds.row(f), name=f"{os.path.basename(os.path.dirname(os.path.dirname(f)))}/{os.path.basename(f)}")
-             for f in bed_folders(a.results, a.table)]
-    text = markdown(out, missing, named)
+    text = markdown(out, missing, bed_rows(a.results, a.table))
     results.atomic_write(os.path.join(folder, "bed_methods.md"), text)
     print(text, end="")
     return 0

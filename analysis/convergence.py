@@ -142,16 +142,16 @@ def study(root, p_values, d_plus):
     for p_plus in p_values:
         section, spreads = [], {}
         for k, (title, presets) in enumerate(LADDERS):
-            pts, spread = spreads[title] = points(root, p_plus, presets)
+            pts, spreads[title] = points(root, p_plus, presets)
             if not pts:
                 continue
             try:
                 result = fit([x[0] for x in pts], [x[1] for x in pts], [x[2] for x in pts])
             except ValueError as e:
                 result = str(e)
-            section.append(markdown(title, p_plus, pts, result, d_plus, spread))
+            section.append(markdown(title, p_plus, pts, result, d_plus, spreads[title]))
             cells.append((p_plus, k, title, pts, result))
-        deep = widened(preset_points(root, p_plus, DEPTH_PRESETS), spreads[SOFT_LADDER][1])   # all soft-built beds
+        deep = widened(preset_points(root, p_plus, DEPTH_PRESETS), spreads[SOFT_LADDER])   # all soft-built beds
         if deep:
             depths.append((p_plus, deep))
         if section or deep:

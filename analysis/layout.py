@@ -58,7 +58,7 @@ PRESETS = {p.name: p for p in (
     # the studies beyond the paper on the quick cell, each in a folder of its own (a complete run in
     # quick/runs/ would enter the quick report): the flow coupled both ways and sweep events (issue 16)
     Preset("coupled", "d", 10.0, 6.0, 6.0, 30.0, "coupled.table"),
-    Preset("sweeps", "d", 10.0, 6.0, 6.0, 200.0, "sweeps.table"),
+    Preset("sweeps", "d", 10.0, 6.0, 6.0, 200.0, "sweeps.table"),     # 200 t+: two events at a mean interval of 100
     # the quick beds settled 20 t+ longer once at rest: do longer-settled beds give other runs? (issue 17)
     # (the scenes of both are not kept in reference/: their table is complete, and each bed rebuilds in 1-4 min)
     Preset("quicklong", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", extra_settle_t_plus=20.0, keep_scenes=False),

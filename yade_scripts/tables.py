@@ -109,8 +109,8 @@ def settling_text():
 
 
 def coupled_text():
-    """The quick runs with the flow coupled both ways (profile 'coupled': P+ comes out of the
-    run, so the P_plus column is unused) on the quick beds of the three seeds."""
+    """The quick-cell runs with the flow coupled both ways (profile 'coupled': P+ comes out of the
+    run, so the P_plus column is unused) on the coupled preset's beds of the three seeds."""
     lines = [f"case5_coupled_seed{seed} 5 3.6 'coupled' {seed} {PRESETS['coupled'].duration_t_plus:g} "
              f"{PRESETS['coupled'].ramp_t_plus:g} 'coupled'" for seed in (1,) + ENSEMBLE_SEEDS]
     return table("coupled", "the quick runs with the flow coupled both ways (P_plus unused)", lines,
@@ -120,17 +120,17 @@ def coupled_text():
 SWEEP_P_PLUS = (0.71, 1.0, 1.4, 3.6)   # below and near the mean-flow threshold, and Gyr & Schmid's slip
 SWEEP_AMPLITUDES = (2.0, 4.0, 6.0)      # u* at the top of the viscous layer (docs/physics.md)
 SWEEP_SEEDS = (1, 2)
-SWEEP_T_PLUS = 200.0                    # two events a run at the default mean interval of 100 t+
 
 
 def sweeps_text():
-    """Case 5 quick runs with sweep events (issue 16): each P+ without them, and with each
-    amplitude for two seeds of the event sequence, on the quick bed of seed 1."""
+    """Case 5 quick-cell runs with sweep events (issue 16): each P+ without them, and with each
+    amplitude for two seeds of the event sequence, on the sweeps preset's bed of seed 1, each run
+    the preset's 200 t+ (two events at the default mean interval of 100 t+)."""
     pre = PRESETS["sweeps"]
     lines = []
     for p in SWEEP_P_PLUS:
         for amplitude, seed in [(0.0, 1)] + [(a, k) for a in SWEEP_AMPLITUDES for k in SWEEP_SEEDS]:
-            lines.append(f"sweep_A{amplitude:g}_s{seed}_case5_P{p:g}_seed1 5 {p:g} 'sweeps' 1 {SWEEP_T_PLUS:g} "
+            lines.append(f"sweep_A{amplitude:g}_s{seed}_case5_P{p:g}_seed1 5 {p:g} 'sweeps' 1 {pre.duration_t_plus:g} "
                          f"{pre.ramp_t_plus:g} {amplitude:g} {seed}")
     return table("sweeps", "quick runs with sweep events: amplitude 0 and three more, two event seeds", lines,
                  COLUMNS + ("sweep_amplitude", "sweep_seed"))
