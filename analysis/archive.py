@@ -3,8 +3,8 @@
     /usr/bin/python3 -m analysis.archive harvest [--results results] [--preset P ...]
     /usr/bin/python3 -m analysis.archive restore --preset P [--results results]
 
-``harvest`` copies, for every complete run made from a clean commit, its timeseries.csv,
-profiles.csv and meta.json, and each bed's bed.json, from results/<preset>/ into
+``harvest`` copies, for every complete run made from a clean commit, its timeseries.csv
+(gzipped: a 200 t+ run's is 0.37 MB plain), profiles.csv and meta.json, and each bed's bed.json, from results/<preset>/ into
 reference/<preset>/ in the same layout (no checkpoints, final states or VTK files); a bed's
 scene too when it is smaller than SCENE_LIMIT, so that the runs a table still lacks start
 from the same bed on any machine (a machine of other arithmetic settles another bed from
@@ -15,15 +15,16 @@ where results/ has no complete run of that name, so the analysis (``run_all.sh
 touches a run results/ already has.
 """
 import argparse
-import filecmp
 import glob
+import gzip
 import os
 import shutil
 import sys
 
 from analysis import layout, results
 
-RUN_FILES = ("timeseries.csv", "profiles.csv", "meta.json")
+RUN_FILES = ("timeseries.csv", "profiles.csv", "meta.json")     # meta.json, the status, last
+GZIPPED = ("timeseries.csv",)     # kept in reference/ as NAME.gz (analysis/results.py reads either)
 BED_FILES = ("bed.json",)
 SCENE = "bed.yade.gz"
 SCENE_LIMIT = 1_000_000    # bytes: the study's 851-sphere beds (0.86 MB) are kept, a 1 600-sphere bed is not
@@ -45,18 +46,40 @@ def _items(preset_dir):
                 yield kind, files, folder
 
 
-def _copy(files, source, target):
-    """Copy ``files`` from source to target, each atomically (meta.json, the status, last)."""
+def stored(name):
+    """The name of a run's file ``name`` in reference/."""
+    return name + ".gz" if name in GZIPPED else name
+
+
+def _present(folder, name):
+    """The file ``name`` of a folder as it is there: plain, or gzipped (stored(name))."""
+    return name if os.path.exists(os.path.join(folder, name)) else stored(name)
+
+
+def _contents(folder, name):
+    path = os.path.join(folder, _present(folder, name))
+    with (gzip.open(path) if path.endswith(".gz") else open(path, "rb")) as f:
+        return f.read()
+
+
+def _copy(files, source, target, pack=False):
+    """Copy ``files`` from source to target, each atomically (meta.json, the status, last), as
+    they are there; with ``pack``, the GZIPPED ones gzipped (no time stamp: the same contents
+    give the same bytes)."""
     os.makedirs(target, exist_ok=True)
     for name in files:
-        tmp = os.path.join(target, f".tmp-{name}")
-        shutil.copyfile(os.path.join(source, name), tmp)
-        os.replace(tmp, os.path.join(target, name))
+        out = stored(name) if pack else _present(source, name)
+        tmp = os.path.join(target, f".tmp-{out}")
+        if out != _present(source, name):
+            with open(tmp, "wb") as raw, gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0) as f:
+                f.write(_contents(source, name))
+        else:
+            shutil.copyfile(os.path.join(source, out), tmp)
+        os.replace(tmp, os.path.join(target, out))
 
 
 def _same(files, a, b):
-    return all(os.path.exists(os.path.join(b, f)) and filecmp.cmp(os.path.join(a, f), os.path.join(b, f), shallow=False)
-               for f in files)
+    return all(os.path.exists(os.path.join(b, _present(b, f))) and _contents(a, f) == _contents(b, f) for f in files)
 
 
 def harvest(results_root, presets=None, reference=layout.REFERENCE):
@@ -78,7 +101,7 @@ def harvest(results_root, presets=None, reference=layout.REFERENCE):
             elif os.path.exists(os.path.join(target, files[-1])):
                 report["refused"].append(f"{name} (reference/ holds other results under this name; not overwritten)")
             else:
-                _copy(files, folder, target)
+                _copy(files, folder, target, pack=True)
                 report["added"].append(name)
             if kind == "beds":
                 _copy_extras(folder, target, scene="derived_from" not in meta and layout.PRESETS[preset].keep_scenes)

@@ -6,6 +6,7 @@ file is written atomically: to a temporary file in the same folder, then renamed
 """
 import csv
 import fcntl
+import gzip
 import io
 import json
 import os
@@ -72,8 +73,9 @@ def write_csv(path, columns, rows):
 
 
 def read_csv(path):
-    """A dict of column name -> float array."""
-    with open(path) as f:
+    """A dict of column name -> float array; from PATH.gz where PATH is absent (reference/)."""
+    gzipped = not os.path.exists(path) and os.path.exists(path + ".gz")
+    with (gzip.open(path + ".gz", "rt") if gzipped else open(path)) as f:
         r = csv.reader(f)
         header = next(r)
         data = np.array([[float(v) for v in row] for row in r], dtype=float).reshape(-1, len(header))

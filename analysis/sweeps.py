@@ -2,11 +2,12 @@
 
     /usr/bin/python3 -m analysis.sweeps [--results results] [--table yade_scripts/sweeps.table]
 
-For each complete run of the table (quick preset, Case 5), after the ramp: the fraction of time
-the top layer moves (v_t+ above MOVING_U_STAR), the mean and the peak v_t+, and the spheres
-displaced by more than one diameter at the end; against the run of the same P+ without
-events. The events of a run are regenerated from its seed (engines/sweeps.py) and marked on
-a figure of v_t+(t+). Writes results/sweeps/sweeps.md and fig_sweeps.png|pdf.
+For each complete run of the table (the sweeps preset, Case 5), after the ramp: the fraction of
+time the top layer moves (v_t+ above MOVING_U_STAR), the mean and the peak v_t+, the mean v_t+
+during the events and between them, and the spheres displaced by more than one diameter at the
+end; then, for each P+ and amplitude, the event seeds together against the run of the same P+
+without events. The events of a run are regenerated from its seed (engines/sweeps.py) and
+marked on a figure of v_t+(t+). Writes results/sweeps/sweeps.md and fig_sweeps.png|pdf.
 """
 import os
 import sys
@@ -29,13 +30,29 @@ def events_of(run):
     return s, starts[starts < run.series["t_plus"][-1]] if s.amplitude_plus > 0 else starts[:0]
 
 
+def in_events(t_plus, starts, duration):
+    """True where t+ falls inside an event [start, start + duration]."""
+    inside = np.zeros(len(t_plus), dtype=bool)
+    for t0 in starts:
+        inside |= (t_plus >= t0) & (t_plus <= t0 + duration)
+    return inside
+
+
+def _mean(values):
+    return float(values.mean()) if values.size else float("nan")
+
+
 def measures(run):
-    """Fraction of time moving, mean and peak v_t+ after the ramp, spheres displaced at the end."""
+    """After the ramp: fraction of time moving, mean and peak v_t+, mean v_t+ during the events
+    and between them (nan where there are none); spheres displaced at the end."""
     t, v = run.series["t_plus"], run.series["vt_plus"]
     after = t >= run.meta["params"]["ramp_t_plus"]
+    s, starts = events_of(run)
+    inside = in_events(t, starts, s.duration_plus)
     displaced = run.series.get("n_displaced")
     return dict(moving=float(np.mean(v[after] > MOVING_U_STAR)), mean=float(v[after].mean()),
-                peak=float(v[after].max()), displaced=float(displaced[-1]) if displaced is not None else float("nan"))
+                peak=float(v[after].max()), during=_mean(v[after & inside]), between=_mean(v[after & ~inside]),
+                displaced=float(displaced[-1]) if displaced is not None else float("nan"))
 
 
 def rows(table, root):
@@ -48,11 +65,39 @@ def rows(table, root):
     return sorted(out, key=lambda x: (x["p_plus"], x["amplitude"], x["seed"])), missing
 
 
+def by_amplitude(out):
+    """For each (P+, amplitude): the event seeds' runs together, against the P+'s run without
+    events (``plain``, None where it is missing): mean over the seeds of the time moving, the
+    mean v_t+ and its ratio to the plain run's (nan where the plain bed is still: its mean below
+    MOVING_U_STAR), and the range of the spheres displaced."""
+    groups = {}
+    for r in out:
+        groups.setdefault((r["p_plus"], r["amplitude"]), []).append(r)
+    summary = []
+    for (p, a), runs in sorted(groups.items()):
+        plain = groups.get((p, 0.0), [None])[0]
+        mean = float(np.mean([r["mean"] for r in runs]))
+        summary.append(dict(p_plus=p, amplitude=a, seeds=len(runs), moving=float(np.mean([r["moving"] for r in runs])),
+                            mean=mean, ratio=mean / plain["mean"] if plain and plain["mean"] > MOVING_U_STAR else float("nan"),
+                            displaced=(min(r["displaced"] for r in runs), max(r["displaced"] for r in runs)),
+                            plain_displaced=plain["displaced"] if plain else float("nan")))
+    return summary
+
+
 def markdown(out, missing):
-    lines = ["| P+ | amplitude, u* | event seed | events | time moving | mean v_t+ | peak v_t+ | displaced > 1 d |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| P+ | amplitude, u* | event seed | events | time moving | mean v_t+ | peak v_t+ | v_t+ during events |"
+             " between events | displaced > 1 d |", "|---|---|---|---|---|---|---|---|---|---|"]
     lines += [f"| {r['p_plus']:g} | {r['amplitude']:g} | {r['seed']} | {r['events']} | {100 * r['moving']:.0f} % |"
-              f" {r['mean']:.3g} | {r['peak']:.3g} | {r['displaced']:.0f} |" for r in out]
+              f" {r['mean']:.3g} | {r['peak']:.3g} | {r['during']:.3g} | {r['between']:.3g} | {r['displaced']:.0f} |"
+              for r in out]
+    lines += ["", "Each amplitude, its event seeds together, against the run of the same P+ without events "
+              f"(A = 0; the ratio is of the mean v_t+ after the ramp, nan where the bed without events is still, "
+              f"below {MOVING_U_STAR:g}):", "",
+              "| P+ | amplitude, u* | seeds | time moving | mean v_t+ | ratio to A = 0 | displaced > 1 d (A = 0) |",
+              "|---|---|---|---|---|---|---|"]
+    lines += [f"| {g['p_plus']:g} | {g['amplitude']:g} | {g['seeds']} | {100 * g['moving']:.0f} % | {g['mean']:.3g} |"
+              f" {g['ratio']:.3g} | {g['displaced'][0]:.0f}-{g['displaced'][1]:.0f} ({g['plain_displaced']:.0f}) |"
+              for g in by_amplitude(out)]
     lines += stored.left_out(missing)
     return "\n".join(lines) + "\n"
 

@@ -1,9 +1,10 @@
 """The committed reference results: harvested safely, restored without loss, and they
 regenerate the committed reports exactly."""
-import filecmp
 import glob
+import gzip
 import os
 
+import numpy as np
 import pytest
 
 from analysis import archive, layout, make_all, results
@@ -32,8 +33,12 @@ def test_harvest_takes_clean_complete_runs_only_and_only_their_compact_files(tmp
     assert report["added"] == ["quick/runs/case5_P3.6_seed1"]
     assert sorted(r.split(" ")[0] for r in report["refused"]) == ["quick/runs/case5_P1.4_seed1", "quick/runs/case5_P7.1_seed1"]
     target = os.path.join(ref, "quick", "runs", "case5_P3.6_seed1")
-    assert sorted(os.listdir(target)) == sorted(archive.RUN_FILES)
-    assert all(filecmp.cmp(os.path.join(clean, f), os.path.join(target, f), shallow=False) for f in archive.RUN_FILES)
+    assert sorted(os.listdir(target)) == sorted(["timeseries.csv.gz", "profiles.csv", "meta.json"])
+    for f in archive.RUN_FILES:                           # the same contents, the time series gzipped
+        with (gzip.open if f == "timeseries.csv" else open)(os.path.join(target, archive.stored(f)), "rb") as packed:
+            assert packed.read() == open(os.path.join(clean, f), "rb").read()
+    packed, plain = (results.read_csv(os.path.join(f, "timeseries.csv")) for f in (target, clean))   # read from .gz
+    assert packed.keys() == plain.keys() and all(np.array_equal(packed[k], plain[k], equal_nan=True) for k in plain)
     assert archive.harvest(str(tmp_path / "results"), reference=ref)["kept"] == ["quick/runs/case5_P3.6_seed1"]
 
 
@@ -41,11 +46,11 @@ def test_harvest_never_overwrites_other_results_of_the_same_name(tmp_path):
     make_runs(str(tmp_path / "results"))
     ref = str(tmp_path / "reference")
     archive.harvest(str(tmp_path / "results"), reference=ref)
-    kept = open(os.path.join(ref, "quick", "runs", "case5_P3.6_seed1", "timeseries.csv")).read()
+    kept = open(os.path.join(ref, "quick", "runs", "case5_P3.6_seed1", "timeseries.csv.gz"), "rb").read()
     synthetic.write_run(str(tmp_path / "results"), "quick", 5, 3.6, 9.0)         # another run, same name
     report = archive.harvest(str(tmp_path / "results"), reference=ref)
     assert report["added"] == [] and any("case5_P3.6_seed1 (reference/ holds other" in r for r in report["refused"])
-    assert open(os.path.join(ref, "quick", "runs", "case5_P3.6_seed1", "timeseries.csv")).read() == kept
+    assert open(os.path.join(ref, "quick", "runs", "case5_P3.6_seed1", "timeseries.csv.gz"), "rb").read() == kept
 
 
 def test_restore_fills_in_missing_runs_and_keeps_what_results_has(tmp_path):
@@ -76,7 +81,7 @@ def test_reference_runs_are_complete_clean_and_compact():
     for meta_path in glob.glob(os.path.join(layout.REFERENCE, "*", "runs", "*", "meta.json")):
         folder = os.path.dirname(meta_path)
         assert archive.clean(results.read_json(meta_path)), folder
-        assert sorted(os.listdir(folder)) == sorted(archive.RUN_FILES), folder
+        assert sorted(os.listdir(folder)) == sorted(map(archive.stored, archive.RUN_FILES)), folder
     sizes = [os.path.getsize(p) for p in glob.glob(os.path.join(layout.REFERENCE, "**", "*"), recursive=True)
              if os.path.isfile(p) and not p.endswith((".png", ".pdf"))]     # figures are regenerated, never committed
     assert max(sizes) < 5e6 and sum(sizes) < 20e6

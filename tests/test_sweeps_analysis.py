@@ -32,3 +32,30 @@ def test_sweep_table_measures_and_marks_the_events(tmp_path):
     assert swept_row["events"] == np.count_nonzero(starts < 400.0) > 0
     assert analysis_sweeps.main(["--results", root, "--table", str(table)]) == 0
     assert "| 1 | 3 | 4 |" in open(tmp_path / "sweeps" / "sweeps.md").read()
+
+
+def test_the_top_layer_moving_only_during_the_events_is_measured_so(tmp_path):
+    """v_t+ = 1e-2 inside the events, 0 between: the means during and between, the time
+    moving and the seeds' summary against the plain run recover it exactly."""
+    root = str(tmp_path)
+    synthetic.write_run(root, "quick", 5, 1.0, 1e-6, name="plain", duration=400.0)
+    swept = synthetic.write_run(root, "quick", 5, 1.0, 0.0, name="swept", duration=400.0,
+                                params=dict(sweep_amplitude=3.0, sweep_seed=4))
+    series = results.read_csv(os.path.join(swept, "timeseries.csv"))
+    s = sweeps.Sweeps(amplitude_plus=3.0, seed=4)
+    starts, _ = sweeps.events(s)
+    inside = analysis_sweeps.in_events(series["t_plus"], starts, s.duration_plus)
+    assert inside.any() and not inside.all()
+    series["vt_plus"] = np.where(inside, 1e-2, 0.0)
+    results.write_csv(os.path.join(swept, "timeseries.csv"), results.TIMESERIES,
+                      np.column_stack([series[k] for k in results.TIMESERIES]))
+    table = tmp_path / "sweeps.table"
+    table.write_text(TABLE)
+    out, _ = analysis_sweeps.rows(str(table), root)
+    r = out[1]
+    after = series["t_plus"] >= 20.0
+    assert r["during"] == pytest.approx(1e-2) and r["between"] == 0.0
+    assert r["moving"] == pytest.approx(np.mean(inside[after]))
+    plain, swept_group = analysis_sweeps.by_amplitude(out)
+    assert np.isnan(swept_group["ratio"])                  # the plain bed is still: no ratio
+    assert swept_group["moving"] == r["moving"] and swept_group["seeds"] == 1 and plain["amplitude"] == 0.0
