@@ -31,6 +31,7 @@ class Preset:
     slurm_mem: str = "4G"             # memory of a task (a 6 380-sphere bed's process: 0.29 GB; ~45 kB a sphere)
     extra_settle_t_plus: float = 0.0  # beds settle this much longer once at rest (build_bed.py --extra-t-plus)
     presettle: int = 1                # beds settle first with grains K^2 softer on a K times longer step (--presettle)
+    settle_step: float = 1.0          # beds settle on a step at least this many times the runs' (--settle-step)
     keep_scenes: bool = True          # reference/ keeps its beds' scenes under 1 MB (analysis/archive.py)
 
     def metres(self, case):

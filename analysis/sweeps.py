@@ -44,7 +44,8 @@ def _mean(values):
 
 def measures(run):
     """After the ramp: fraction of time moving, mean and peak v_t+, mean v_t+ during the events
-    and between them (nan where there are none); spheres displaced at the end."""
+    and between them (nan where there are none), the top layer's mean streamwise advance (d,
+    the integral of v_t+ over t+ over d+); spheres displaced at the end."""
     t, v = run.series["t_plus"], run.series["vt_plus"]
     after = t >= run.meta["params"]["ramp_t_plus"]
     s, starts = events_of(run)
@@ -52,6 +53,7 @@ def measures(run):
     displaced = run.series.get("n_displaced")
     return dict(moving=float(np.mean(v[after] > MOVING_U_STAR)), mean=float(v[after].mean()),
                 peak=float(v[after].max()), during=_mean(v[after & inside]), between=_mean(v[after & ~inside]),
+                advance=float(np.trapz(v[after], t[after])) / run.meta["case"]["d_plus"],
                 displaced=float(displaced[-1]) if displaced is not None else float("nan"))
 
 
@@ -86,9 +88,10 @@ def by_amplitude(out):
 
 def markdown(out, missing):
     lines = ["| P+ | amplitude, u* | event seed | events | time moving | mean v_t+ | peak v_t+ | v_t+ during events |"
-             " between events | displaced > 1 d |", "|---|---|---|---|---|---|---|---|---|---|"]
+             " between events | top layer's advance, d | displaced > 1 d |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     lines += [f"| {r['p_plus']:g} | {r['amplitude']:g} | {r['seed']} | {r['events']} | {100 * r['moving']:.0f} % |"
-              f" {r['mean']:.3g} | {r['peak']:.3g} | {r['during']:.3g} | {r['between']:.3g} | {r['displaced']:.0f} |"
+              f" {r['mean']:.3g} | {r['peak']:.3g} | {r['during']:.3g} | {r['between']:.3g} | {r['advance']:.2g} |"
+              f" {r['displaced']:.0f} |"
               for r in out]
     lines += ["", "Each amplitude, its event seeds together, against the run of the same P+ without events "
               f"(A = 0; the ratio is of the mean v_t+ after the ramp, nan where the bed without events is still, "

@@ -109,7 +109,21 @@ def test_a_preset_chooses_its_pre_settling_and_bad_input_is_refused(tmp_path):
     assert bed["status"] == "not settled" and bed["presettle"] == 10 and bed["soft_until_t_plus"] is None
     assert bed["settle"]["steps"] == round(0.5 / bed["dt_plus"] / 10)       # a 10 times longer step
     for extra, message in ((["--preset", "huge"], "error: preset: 'huge' not allowed (smoke, quick"),
-                           (["--presettle", "0"], "error: presettle: 0 not allowed (1 to 20)")):
+                           (["--presettle", "0"], "error: presettle: 0 not allowed (1 to 20)"),
+                           (["--settle-step", "5"], "error: settle-step: 5.0 not allowed (1 to 4)")):
         bad = build(tmp_path / "bad", *extra)
         assert bad.returncode == 2 and bad.stderr.strip().splitlines()[-1].startswith(message), bad.stderr[-500:]
     assert not (tmp_path / "bad").exists()
+
+
+def test_a_longer_settling_step_is_recorded_and_the_saved_bed_steps_as_the_runs_do(one_go, tmp_path):
+    out = tmp_path / "step2"
+    done = build(out, "--settle-step", "2")
+    assert done.returncode == 0, done.stderr[-2000:]
+    bed, base = record(out), record(one_go)
+    assert bed["settle_step"] == 2.0 and base["settle_step"] == 1.0
+    assert bed["settle"]["steps"] == pytest.approx(bed["settle"]["t_plus"] / bed["dt_plus"] / 2, abs=2)
+    dt = subprocess.run([PYTHON, "-c", "import sys; from yade_scripts import scene; from yade import O; "
+                         "O.load(sys.argv[1]); print(repr(O.dt))", str(out / "bed.yade.gz")], cwd=REPO,
+                        capture_output=True, text=True, timeout=120, env=dict(os.environ, PYTHONPATH=str(REPO)))
+    assert float(dt.stdout.strip().splitlines()[-1]) == bed["dt_s"]

@@ -56,6 +56,11 @@ def test_the_top_layer_moving_only_during_the_events_is_measured_so(tmp_path):
     after = series["t_plus"] >= 20.0
     assert r["during"] == pytest.approx(1e-2) and r["between"] == 0.0
     assert r["moving"] == pytest.approx(np.mean(inside[after]))
+    within = [t0 for t0 in starts if t0 + s.duration_plus > 20.0 and t0 < 400.0]
+    time_inside = sum(min(t0 + s.duration_plus, 400.0) - max(t0, 20.0) for t0 in within)
+    edge = 1e-2 * 0.1 / 2.2                               # one sample step at each end of an event
+    assert r["advance"] == pytest.approx(1e-2 * time_inside / 2.2, abs=2 * edge * len(within))
+    assert 2 * edge * len(within) < 0.05 * r["advance"]
     plain, swept_group = analysis_sweeps.by_amplitude(out)
     assert np.isnan(swept_group["ratio"])                  # the plain bed is still: no ratio
     assert swept_group["moving"] == r["moving"] and swept_group["seeds"] == 1 and plain["amplitude"] == 0.0

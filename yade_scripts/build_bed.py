@@ -82,6 +82,9 @@ def parse(argv):
     p.add_argument("--presettle", type=int, default=None,
                    help="settle first with grains K^2 times softer and a K times longer step, until at rest, then "
                         "stiffen them in stages and settle until at rest again (1: off; default: the preset's)")
+    p.add_argument("--settle-step", type=float, default=None,
+                   help="settle on a step at least this many times the runs' (1-4; default: the preset's); the saved bed "
+                        "has the runs' step")
     p.add_argument("--damping", type=float, default=0.0,
                    help="numerical damping in fluid until first at rest, then off until at rest again (0-0.9)")
     p.add_argument("--cloud", choices=CLOUDS, default=CLOUDS[0], help="how the initial cloud is drawn")
@@ -105,6 +108,7 @@ def parse(argv):
     if a.preset not in PRESETS:
         p.exit(2, f"error: preset: {a.preset!r} not allowed ({', '.join(PRESETS)})\n")
     a.presettle = preset(a.preset).presettle if a.presettle is None else a.presettle
+    a.settle_step = preset(a.preset).settle_step if a.settle_step is None else a.settle_step
     for name in ("u_star", "young_factor", "friction", "restitution"):
         if not params.SPEC[name].ok(getattr(a, name)):
             p.exit(2, f"error: {name.replace('_', '-')}: {getattr(a, name)} not allowed ({params.SPEC[name].allowed})\n")
@@ -119,6 +123,7 @@ def parse(argv):
                               ("max-t-plus", a.max_t_plus > 0, "> 0"), ("threads", a.threads >= 1, ">= 1"),
                               ("extra-t-plus", a.extra_t_plus >= 0, ">= 0"), ("damping", 0 <= a.damping <= 0.9, "0 to 0.9"),
                               ("presettle", 1 <= a.presettle <= 20, "1 to 20"),
+                              ("settle-step", 1 <= a.settle_step <= 4, "1 to 4"),
                               ("checkpoint-t-plus", a.checkpoint_t_plus >= c.check_t_plus, f">= {c.check_t_plus:g}")):
         if not ok:
             p.exit(2, f"error: {name}: {getattr(a, name.replace('-', '_'))} not allowed ({allowed})\n")
@@ -180,8 +185,8 @@ def settling_engines(case, args, meta, soft):
     O.tags["real_young"], O.tags["real_dt"] = repr(meta["young_pa"]), repr(meta["dt_s"])
     O.tags["settle_refresh_s"] = repr(refresh)
     O.tags["settle_stage"], O.tags["settle_soft"] = "0", repr(float(soft))
-    if soft > 1:
-        settling.soften(soft, runner)
+    O.tags["settle_step"] = repr(float(args.settle_step))
+    settling.soften(soft, runner)                # soft = 1 and settle_step = 1 leave the scene as it is
 
 
 BASE_FIELDS = ("n_spheres", "floor_spheres", "bottom_m", "lid_z_m", "cell_m", "slice_dz_m", "n_slices")
@@ -257,6 +262,7 @@ def make(args, wait=False):
     meta.update(case=case.record(), preset=pre.record(), seed=args.seed, medium=args.medium,
                 cloud=args.cloud, cloud_fraction=args.cloud_fraction, extra_t_plus=args.extra_t_plus, damping=args.damping,
                 presettle=args.presettle if args.from_ is None else math.sqrt(args.contacts.young_factor),
+                settle_step=args.settle_step,
                 status=SETTLED if done else NOT_SETTLED,
                 settle=dict(t_plus=float(h["t_plus"]), steps=O.iter, mean_speed_u_star=float(h["mean"]),
                             quantile_speed_u_star=float(h["quantile"]), max_speed_u_star=float(h["max"]),
@@ -267,6 +273,7 @@ def make(args, wait=False):
                 wall_time_s=wall, threads=O.numThreads)
     os.makedirs(args.out, exist_ok=True)
     if done:
+        settling.run_step()
         scene.write_column_tops(os.path.join(args.out, "surface.csv"), meta["cell_m"][0], meta["cell_m"][1])
         tmp = os.path.join(args.out, ".tmp-bed.yade.gz")
         O.save(tmp)

@@ -1,7 +1,9 @@
 """Settling a bed to rest, for yade_scripts/build_bed.py: the rest checks (engines/rest.py),
 the settling checkpoint that lets a build be killed or stopped "not settled" and go on, and
 the optional soft start (grains K^2 times softer on a K times longer step, then stiffened in
-place in stages). Imports YADE.
+place in stages), and the settling step: never shorter than ``settle_step`` times the runs'
+step (a bed at rest is a static state, which the step does not set: the step need only keep
+the integration stable and the collisions resolved). Imports YADE.
 """
 import os
 import shutil
@@ -29,12 +31,13 @@ def soften(k, runner, stage=0, stages=1):
     step (stage 0) to the real contacts (stage = stages): the same collision time in steps, the
     fluid refreshed at the same interval. Between stages every contact's Hertz coefficients
     (kno, kso, proportional to E) are scaled in place, so no contact is remade and none jumps:
-    the step shrinks first, then the stiffness grows."""
+    the step shrinks first, then the stiffness grows. The step is never shorter than
+    step_factor() times the real one."""
     grain = next(m for m in O.materials if m.label == "grain")
     real_young, real_dt = float(O.tags["real_young"]), float(O.tags["real_dt"])
     soft = float(k) ** ((stages - stage) / stages)            # k at stage 0, 1 at the last
     ratio = real_young / soft ** 2 / grain.young
-    O.dt = real_dt * soft
+    O.dt = real_dt * max(soft, step_factor())
     grain.young = real_young / soft ** 2
     for i in O.interactions:
         if i.isReal:
@@ -43,6 +46,16 @@ def soften(k, runner, stage=0, stages=1):
     if runner is not None:                  # the same refresh interval in time as the default contacts'
         refresh = float(O.tags["settle_refresh_s"]) if "settle_refresh_s" in O.tags.keys() else ITER_PERIOD * real_dt
         runner.iterPeriod = max(1, int(round(refresh / O.dt)))
+
+
+def step_factor():
+    """The settling step's lower bound, in steps of the runs (1: the runs' own step)."""
+    return float(O.tags["settle_step"]) if "settle_step" in O.tags.keys() else 1.0
+
+
+def run_step():
+    """Give the settled scene the runs' step back (flow runs step on the bed's O.dt)."""
+    O.dt = float(O.tags["real_dt"])
 
 
 def newton():
