@@ -122,13 +122,16 @@ def test_reference_results_regenerate_the_committed_study_exactly(module, commit
         f"regenerate with /usr/bin/python3 -m analysis.{module} --results reference"
 
 
-def test_reference_runs_regenerate_the_committed_shields_table_exactly():
-    from analysis import shields
-    path = os.path.join(layout.REFERENCE, "shields", "shields.md")
+@pytest.mark.parametrize("name", ["shields", "sweeps"])
+def test_reference_runs_regenerate_the_committed_study_table_exactly(name):
+    """The Shields threshold and the sweep study, each from its table's reference runs."""
+    import importlib
+    study = importlib.import_module(f"analysis.{name}")
+    path = os.path.join(layout.REFERENCE, name, f"{name}.md")
     if not os.path.exists(path):
-        pytest.skip("no committed shields.md")
-    text = shields.markdown(*shields.rows(os.path.join(layout.TABLES, "shields.table"), layout.REFERENCE))
-    assert text in open(path).read(), "regenerate shields.md (/usr/bin/python3 -m analysis.shields --results reference)"
+        pytest.skip(f"no committed {name}.md")
+    text = study.markdown(*study.rows(os.path.join(layout.TABLES, f"{name}.table"), layout.REFERENCE))
+    assert text in open(path).read(), f"regenerate {name}.md (/usr/bin/python3 -m analysis.{name} --results reference)"
 
 
 def test_reference_keeps_no_scene_of_a_preset_that_keeps_none():
