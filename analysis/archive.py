@@ -4,8 +4,8 @@
     /usr/bin/python3 -m analysis.archive restore --preset P [--results results]
 
 ``harvest`` copies, for every complete run made from a clean commit, its timeseries.csv
-(gzipped: a 200 t+ run's is 0.37 MB plain), profiles.csv and meta.json, and each bed's bed.json, from results/<preset>/ into
-reference/<preset>/ in the same layout (no checkpoints, final states or VTK files); a bed's
+(gzipped: a 200 t+ run's is 0.37 MB plain), profiles.csv and meta.json, and each bed's
+bed.json, from results/<preset>/ into reference/<preset>/ in the same layout (no checkpoints, final states or VTK files); a bed's
 scene too when it is smaller than SCENE_LIMIT, so that the runs a table still lacks start
 from the same bed on any machine (a machine of other arithmetic settles another bed from
 the same seed: analysis/results.py machine), and its column tops (surface.csv). It never overwrites: a run already in reference/ with other contents is named
