@@ -110,8 +110,10 @@ def figure(out):
     fig, axes = plt.subplots(len(p_values), 1, figsize=(5.0, 1.8 * len(p_values)), squeeze=False, sharex=True)
     for ax, p in zip(axes[:, 0], p_values):
         for r in (x for x in out if x["p_plus"] == p):
+            plain = r["amplitude"] == 0                  # on top, dashed: the runs with events share its start
             line, = ax.plot(r["run"].series["t_plus"], r["run"].series["vt_plus"], lw=0.7,
-                            label=f"A = {r['amplitude']:g}, seed {r['seed']}")
+                            **(dict(color="k", ls="--", zorder=3) if plain else {}),
+                            label="no events" if plain else f"A = {r['amplitude']:g}, seed {r['seed']}")
             s, starts = events_of(r["run"])
             for t0 in starts:
                 ax.axvspan(t0, t0 + s.duration_plus, color=line.get_color(), alpha=0.12, lw=0)
