@@ -22,12 +22,17 @@ MOVING_U_STAR = 1e-3      # the top layer "moves" when its mean streamwise veloc
 
 
 def events_of(run):
-    """The run's Sweeps record and its events' start times within the run (t+)."""
+    """The run's Sweeps record, its events' start times within the run (t+) and each event's
+    mean spanwise structure over the cell (engines/sweeps.py cell_mean: a cell narrower than the
+    streak spacing feels an event between nearly 0 and 1 of its amplitude, by where its centre
+    falls)."""
     p = run.meta["params"]
     s = sweeps.Sweeps(p.get("sweep_amplitude", 0.0), p.get("sweep_interval", 100.0), p.get("sweep_duration", 20.0),
                       p.get("sweep_spacing", 100.0), p.get("sweep_inrush", 0.4), seed=p.get("sweep_seed", 1))
-    starts, _ = sweeps.events(s)
-    return s, starts[starts < run.series["t_plus"][-1]] if s.amplitude_plus > 0 else starts[:0]
+    starts, centres = sweeps.events(s)
+    within = (starts < run.series["t_plus"][-1]) & (s.amplitude_plus > 0)
+    width_plus = run.meta["cell_m"][1] / run.meta["case"]["length_unit_m"]
+    return s, starts[within], sweeps.cell_mean(s.spacing_plus, centres[within], width_plus)
 
 
 def in_events(t_plus, starts, duration):
@@ -48,7 +53,7 @@ def measures(run):
     the integral of v_t+ over t+ over d+); spheres displaced at the end."""
     t, v = run.series["t_plus"], run.series["vt_plus"]
     after = t >= run.meta["params"]["ramp_t_plus"]
-    s, starts = events_of(run)
+    s, starts, _ = events_of(run)
     inside = in_events(t, starts, s.duration_plus)
     displaced = run.series.get("n_displaced")
     return dict(moving=float(np.mean(v[after] > MOVING_U_STAR)), mean=float(v[after].mean()),
@@ -61,9 +66,9 @@ def rows(table, root):
     done, missing = stored.of_table(table, root)
     out = []
     for run in done:
-        s, starts = events_of(run)
+        s, starts, strengths = events_of(run)
         out.append(dict(run=run, p_plus=run.p_plus, amplitude=s.amplitude_plus, seed=s.seed, events=len(starts),
-                        **measures(run)))
+                        strengths=strengths, **measures(run)))
     return sorted(out, key=lambda x: (x["p_plus"], x["amplitude"], x["seed"])), missing
 
 
@@ -86,10 +91,14 @@ def by_amplitude(out):
     return summary
 
 
+def _events(r):
+    return f"{r['events']} ({', '.join(f'{x:.2f}' for x in r['strengths'])})" if r["events"] else "0"
+
+
 def markdown(out, missing):
-    lines = ["| P+ | amplitude, u* | event seed | events | time moving | mean v_t+ | peak v_t+ | v_t+ during events |"
+    lines = ["| P+ | amplitude, u* | event seed | events (strength in the cell) | time moving | mean v_t+ | peak v_t+ | v_t+ during events |"
              " between events | top layer's advance, d | displaced > 1 d |", "|---|---|---|---|---|---|---|---|---|---|---|"]
-    lines += [f"| {r['p_plus']:g} | {r['amplitude']:g} | {r['seed']} | {r['events']} | {100 * r['moving']:.0f} % |"
+    lines += [f"| {r['p_plus']:g} | {r['amplitude']:g} | {r['seed']} | {_events(r)} | {100 * r['moving']:.0f} % |"
               f" {r['mean']:.3g} | {r['peak']:.3g} | {r['during']:.3g} | {r['between']:.3g} | {r['advance']:.2g} |"
               f" {r['displaced']:.0f} |"
               for r in out]
@@ -114,7 +123,7 @@ def figure(out):
             line, = ax.plot(r["run"].series["t_plus"], r["run"].series["vt_plus"], lw=0.7,
                             **(dict(color="k", ls="--", zorder=3) if plain else {}),
                             label="no events" if plain else f"A = {r['amplitude']:g}, seed {r['seed']}")
-            s, starts = events_of(r["run"])
+            s, starts, _ = events_of(r["run"])
             for t0 in starts:
                 ax.axvspan(t0, t0 + s.duration_plus, color=line.get_color(), alpha=0.12, lw=0)
         ax.set_yscale("symlog", linthresh=1e-4)

@@ -57,6 +57,15 @@ def strength(sweeps, starts, centres, t_plus, y_plus):
     return out
 
 
+def cell_mean(spacing_plus, centre, width_plus):
+    """Mean over a cell 0 <= y+ <= width_plus of an event's spanwise structure
+    (1 + cos(2 pi (y/spacing - centre)))/2: 1/2 over whole spacings, the structure at y = 0 as
+    the width goes to 0."""
+    k = 2 * np.pi / spacing_plus
+    w = np.maximum(np.asarray(width_plus, dtype=float), 1e-12)
+    return 0.5 + (np.sin(k * w - 2 * np.pi * centre) + np.sin(2 * np.pi * centre)) / (2 * k * w)
+
+
 def excess(sweeps, starts, centres, t_plus, y_plus, shape, above, slope=None):
     """Streamwise and wall-normal velocity excess in u* at N points, and the streamwise excess's
     gradient d/dz (u* per unit of ``slope``'s length): ``shape`` is the run's own profile there

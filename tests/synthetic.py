@@ -30,7 +30,8 @@ def write_run(root, preset, case, p_plus, vt_steady, status="complete", bed_dept
     results.write_csv(os.path.join(folder, "profiles.csv"), results.PROFILES, prof)
     meta = dict(status=status, params=dict(dict(case=case, P_plus=p_plus, seed=bed_seed, lift=1, ramp_t_plus=ramp),
                                            **(params or {})),
-                case=dict(d_plus=d_plus), bed=dict(n_spheres=100), bed_depth_plus=bed_depth,
+                case=dict(d_plus=d_plus, length_unit_m=1e-4), cell_m=[2e-3, 1.2e-3, 1e-2], bed=dict(n_spheres=100),
+                bed_depth_plus=bed_depth,
                 yade_version="test", git_commit="test", threads=1, momentum_budget=dict(ratio=100.0), wall_time_s=1.0)
     results.write_json(os.path.join(folder, "meta.json"), meta)
     return folder

@@ -45,3 +45,12 @@ def test_an_event_is_a_streak_with_an_inrush_toward_the_bed_and_no_inflow_into_i
     assert inside[0][0] == pytest.approx(0.6) and inside[1][0] == 0.0        # the profile's shape in the bed, no inrush
     sloped = sweeps.excess(ON, starts[:1], centres[:1], t, y[:1], np.array([0.2]), np.array([False]), np.array([50.0]))
     assert sloped[2][0] == pytest.approx(3.0 * 50.0) and inside[2][0] == 0.0  # the excess's gradient: amplitude x slope
+
+
+def test_an_events_mean_over_the_cell_is_its_structure_averaged_across_the_span():
+    for centre in (0.0, 0.17, 0.5, 0.917):
+        y = np.linspace(0.0, 13.2, 20001)
+        numeric = np.trapz(0.5 * (1 + np.cos(2 * np.pi * (y / 100.0 - centre))), y) / 13.2
+        assert sweeps.cell_mean(100.0, centre, 13.2) == pytest.approx(numeric, rel=1e-6)
+        assert sweeps.cell_mean(100.0, centre, 100.0) == pytest.approx(0.5, abs=1e-12)      # a whole spacing
+        assert sweeps.cell_mean(100.0, centre, 1e-6) == pytest.approx(0.5 * (1 + np.cos(2 * np.pi * centre)), abs=1e-6)

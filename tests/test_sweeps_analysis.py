@@ -28,8 +28,10 @@ def test_sweep_table_measures_and_marks_the_events(tmp_path):
     plain, swept_row = out
     assert plain["moving"] == 0.0 and plain["events"] == 0
     assert swept_row["moving"] == pytest.approx(1.0) and swept_row["displaced"] == 7.0
-    starts, _ = sweeps.events(sweeps.Sweeps(amplitude_plus=3.0, seed=4))
+    starts, centres = sweeps.events(sweeps.Sweeps(amplitude_plus=3.0, seed=4))
     assert swept_row["events"] == np.count_nonzero(starts < 400.0) > 0
+    width_plus = 1.2e-3 / 1e-4                                   # the synthetic cell's width over its wall unit
+    assert list(swept_row["strengths"]) == pytest.approx(list(sweeps.cell_mean(100.0, centres[starts < 400.0], width_plus)))
     assert analysis_sweeps.main(["--results", root, "--table", str(table)]) == 0
     assert "| 1 | 3 | 4 |" in open(tmp_path / "sweeps" / "sweeps.md").read()
 
