@@ -4,8 +4,9 @@
 
 For each complete run of the table (the sweeps preset, Case 5), after the ramp: the fraction of
 time the top layer moves (v_t+ above MOVING_U_STAR), the mean and the peak v_t+, the mean v_t+
-during the events and between them, and the spheres displaced by more than one diameter at the
-end; then, for each P+ and amplitude, the event seeds together against the run of the same P+
+during the events and between them, the top layer's mean advance (d) with the share of its
+forward motion it gave back, and the spheres displaced by more than one diameter at the end;
+then, for each P+ and amplitude, the event seeds together against the run of the same P+
 without events. The events of a run are regenerated from its seed (engines/sweeps.py) and
 marked on a figure of v_t+(t+). Writes results/sweeps/sweeps.md and fig_sweeps.png|pdf.
 """
@@ -50,15 +51,18 @@ def _mean(values):
 def measures(run):
     """After the ramp: fraction of time moving, mean and peak v_t+, mean v_t+ during the events
     and between them (nan where there are none), the top layer's mean streamwise advance (d,
-    the integral of v_t+ over t+ over d+); spheres displaced at the end."""
+    the integral of v_t+ over t+ over d+) and the share of its forward motion it gave back
+    (an elastic response gives back much, grains moving on little); spheres displaced at the end."""
     t, v = run.series["t_plus"], run.series["vt_plus"]
     after = t >= run.meta["params"]["ramp_t_plus"]
     s, starts, _ = events_of(run)
     inside = in_events(t, starts, s.duration_plus)
     displaced = run.series.get("n_displaced")
+    d_plus = run.meta["case"]["d_plus"]
+    advance, forward = (float(np.trapz(x, t[after])) / d_plus for x in (v[after], np.maximum(v[after], 0.0)))
     return dict(moving=float(np.mean(v[after] > MOVING_U_STAR)), mean=float(v[after].mean()),
                 peak=float(v[after].max()), during=_mean(v[after & inside]), between=_mean(v[after & ~inside]),
-                advance=float(np.trapz(v[after], t[after])) / run.meta["case"]["d_plus"],
+                advance=advance, recovered=1.0 - advance / forward if forward > 0 else float("nan"),
                 displaced=float(displaced[-1]) if displaced is not None else float("nan"))
 
 
@@ -97,10 +101,11 @@ def _events(r):
 
 def markdown(out, missing):
     lines = ["| P+ | amplitude, u* | event seed | events (strength in the cell) | time moving | mean v_t+ | peak v_t+ | v_t+ during events |"
-             " between events | top layer's advance, d | displaced > 1 d |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+             " between events | top layer's advance, d | given back | displaced > 1 d |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     lines += [f"| {r['p_plus']:g} | {r['amplitude']:g} | {r['seed']} | {_events(r)} | {100 * r['moving']:.0f} % |"
               f" {r['mean']:.3g} | {r['peak']:.3g} | {r['during']:.3g} | {r['between']:.3g} | {r['advance']:.2g} |"
-              f" {r['displaced']:.0f} |"
+              f" {100 * r['recovered']:.0f} % | {r['displaced']:.0f} |"
               for r in out]
     lines += ["", "Each amplitude, its event seeds together, against the run of the same P+ without events "
               f"(A = 0; the ratio is of the mean v_t+ after the ramp, nan where the bed without events is still, "

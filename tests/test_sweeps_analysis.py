@@ -63,6 +63,7 @@ def test_the_top_layer_moving_only_during_the_events_is_measured_so(tmp_path):
     edge = 1e-2 * 0.1 / 2.2                               # one sample step at each end of an event
     assert r["advance"] == pytest.approx(1e-2 * time_inside / 2.2, abs=2 * edge * len(within))
     assert 2 * edge * len(within) < 0.05 * r["advance"]
+    assert r["recovered"] == pytest.approx(0.0, abs=1e-12)     # never moving back: nothing given back
     plain, swept_group = analysis_sweeps.by_amplitude(out)
     assert np.isnan(swept_group["ratio"])                  # the plain bed is still: no ratio
     assert swept_group["moving"] == r["moving"] and swept_group["seeds"] == 1 and plain["amplitude"] == 0.0
