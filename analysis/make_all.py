@@ -11,14 +11,16 @@ import argparse
 import os
 import sys
 
-from analysis import contacts, figures, layout, report, results, runs as stored, sensitivity, shields, style, table1
+from analysis import contacts, figures, layout, report, results, runs as stored, sensitivity, shields, style, sweeps, table1
 
 # presets with a study of their own: its table and figure go into the preset's report too
 # (heading, rows(table, root) -> (out, missing), markdown(out, missing), figure(out), figure name)
 STUDIES = {"shields": ("The Shields threshold the model predicts (analysis/shields.py)", shields.rows, shields.markdown,
                        shields.figure, "fig_shields"),
            "contacts": ("", sensitivity.rows, contacts.markdown,          # its markdown has its own heading
-                        contacts.figure, "fig_contacts")}
+                        contacts.figure, "fig_contacts"),
+           "sweeps": ("Sweep events against the mean flow (analysis/sweeps.py)", sweeps.rows, sweeps.markdown,
+                      sweeps.figure, "fig_sweeps")}
 
 
 def study_section(preset_name, root, table, out):
