@@ -2,7 +2,8 @@
 
     /usr/bin/python3 -m analysis.beds BED_FOLDER [BED_FOLDER ...] [--out FILE.md]
 
-Per bed: spheres, cloud method and fraction, threads, the settling time in t+ and wall
+Per bed: spheres, cloud method and fraction, how it settled (real contacts throughout, or soft
+first, K of --presettle, and the settling step's factor of --settle-step), threads, the settling time in t+ and wall
 seconds (and per t+), when the landed criterion (mean and largest speed) would first have
 held, the bulk concentration (mean slice concentration between 1 d above the floor and 2 d
 below the surface), the surface statistics (highest sphere top and the mean-top surface
@@ -19,6 +20,12 @@ from analysis import results
 LANDED = (1e-3, 2e-2)      # sessions 1-2: mean speed and largest speed bounds, u*
 
 
+def method(bed):
+    """How a bed settled, in a few words: its --presettle K and --settle-step F."""
+    soft, step = bed.get("presettle", 1), bed.get("settle_step", 1)
+    return (f"soft K = {soft:g}" if soft > 1 else "real") + (f", step x {step:g}" if step > 1 else "")
+
+
 def row(folder):
     bed = results.read_json(os.path.join(folder, "bed.json"))
     d = bed["case"]["d"]
@@ -28,7 +35,8 @@ def row(folder):
     z, phi = np.array(bed["porosity_profile"]["z_m"]), np.array(bed["porosity_profile"]["phi"])
     bulk = (z > bed["bottom_m"] + d) & (z < bed["surface_m"]["max"] - 2 * d)
     return dict(name=os.path.basename(os.path.normpath(folder)), n=bed["n_spheres"], cloud=bed.get("cloud", "makecloud"),
-                fraction=bed.get("cloud_fraction", 0.2), threads=bed.get("threads", 1), status=bed.get("status", "settled"),
+                fraction=bed.get("cloud_fraction", 0.2), method=method(bed), threads=bed.get("threads", 1),
+                status=bed.get("status", "settled"),
                 t_plus=settle["t_plus"], wall=bed["wall_time_s"], landed=landed[0] if landed else None,
                 bulk_phi=float(phi[bulk].mean()) if bulk.any() else float("nan"),
                 top=bed["bed_depth_d"]["max"], mean_top=bed["bed_depth_d"]["mean_top"],
@@ -36,12 +44,12 @@ def row(folder):
 
 
 def markdown(rows):
-    lines = ["| bed | spheres | cloud | threads | status | settled at t+ | wall s | s per t+ | landed criterion at t+ |"
+    lines = ["| bed | spheres | cloud | settled | threads | status | settled at t+ | wall s | s per t+ | landed criterion at t+ |"
              " bulk phi | highest top, d | mean top, d | difference, d | coordination |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         landed = f"{r['landed']:.1f}" if r["landed"] is not None else "not met"
-        lines.append(f"| {r['name']} | {r['n']} | {r['cloud']} {r['fraction']:g} | {r['threads']} | {r['status']} |"
+        lines.append(f"| {r['name']} | {r['n']} | {r['cloud']} {r['fraction']:g} | {r['method']} | {r['threads']} | {r['status']} |"
                      f" {r['t_plus']:.1f} | {r['wall']:.0f} | {r['wall'] / r['t_plus']:.1f} | {landed} |"
                      f" {r['bulk_phi']:.3f} | {r['top']:.2f} | {r['mean_top']:.2f} | {r['top'] - r['mean_top']:.2f} |"
                      f" {r['coordination']:.2f} |")

@@ -19,5 +19,7 @@ def test_bed_table_reads_bulk_concentration_surfaces_and_the_landed_criterion(tm
     results.write_json(os.path.join(folder, "bed.json"), bed)
     r = beds.row(str(folder))
     assert r["bulk_phi"] == pytest.approx(0.55) and r["landed"] == 3 and r["top"] - r["mean_top"] == pytest.approx(0.6)
-    assert "| bed | 400 | rsa 0.3 |" in beds.markdown([r])
+    assert "| bed | 400 | rsa 0.3 | real |" in beds.markdown([r])
+    assert beds.method(dict(presettle=10, settle_step=3.0)) == "soft K = 10, step x 3"
+    assert beds.method(dict(presettle=1, settle_step=2.0)) == "real, step x 2"
     assert beds.main([str(tmp_path / "nothing")]) == 2
