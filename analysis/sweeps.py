@@ -49,18 +49,20 @@ def _mean(values):
 
 
 def measures(run):
-    """After the ramp: fraction of time moving, mean and peak v_t+, mean v_t+ during the events
+    """The run's amplitude, event seed, events and their strengths in the cell; after the ramp:
+    fraction of time moving, mean and peak v_t+, mean v_t+ during the events
     and between them (nan where there are none), the top layer's mean streamwise advance (d,
     the integral of v_t+ over t+ over d+) and the share of its forward motion it gave back
     (an elastic response gives back much, grains moving on little); spheres displaced at the end."""
     t, v = run.series["t_plus"], run.series["vt_plus"]
     after = t >= run.meta["params"]["ramp_t_plus"]
-    s, starts, _ = events_of(run)
+    s, starts, strengths = events_of(run)
     inside = in_events(t, starts, s.duration_plus)
     displaced = run.series.get("n_displaced")
     d_plus = run.meta["case"]["d_plus"]
     advance, forward = (float(np.trapz(x, t[after])) / d_plus for x in (v[after], np.maximum(v[after], 0.0)))
-    return dict(moving=float(np.mean(v[after] > MOVING_U_STAR)), mean=float(v[after].mean()),
+    return dict(amplitude=s.amplitude_plus, seed=s.seed, events=len(starts), strengths=strengths,
+                moving=float(np.mean(v[after] > MOVING_U_STAR)), mean=float(v[after].mean()),
                 peak=float(v[after].max()), during=_mean(v[after & inside]), between=_mean(v[after & ~inside]),
                 advance=advance, recovered=1.0 - advance / forward if forward > 0 else float("nan"),
                 displaced=float(displaced[-1]) if displaced is not None else float("nan"))
@@ -68,11 +70,7 @@ def measures(run):
 
 def rows(table, root):
     done, missing = stored.of_table(table, root)
-    out = []
-    for run in done:
-        s, starts, strengths = events_of(run)
-        out.append(dict(run=run, p_plus=run.p_plus, amplitude=s.amplitude_plus, seed=s.seed, events=len(starts),
-                        strengths=strengths, **measures(run)))
+    out = [dict(run=run, p_plus=run.p_plus, **measures(run)) for run in done]
     return sorted(out, key=lambda x: (x["p_plus"], x["amplitude"], x["seed"])), missing
 
 
@@ -100,8 +98,8 @@ def _events(r):
 
 
 def markdown(out, missing):
-    lines = ["| P+ | amplitude, u* | event seed | events (strength in the cell) | time moving | mean v_t+ | peak v_t+ | v_t+ during events |"
-             " between events | top layer's advance, d | given back | displaced > 1 d |",
+    lines = ["| P+ | amplitude, u* | event seed | events (strength in the cell) | time moving | mean v_t+ | peak v_t+ |"
+             " v_t+ during events | between events | top layer's advance, d | given back | displaced > 1 d |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     lines += [f"| {r['p_plus']:g} | {r['amplitude']:g} | {r['seed']} | {_events(r)} | {100 * r['moving']:.0f} % |"
               f" {r['mean']:.3g} | {r['peak']:.3g} | {r['during']:.3g} | {r['between']:.3g} | {r['advance']:.2g} |"
