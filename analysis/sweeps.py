@@ -87,7 +87,8 @@ def by_amplitude(out):
         plain = groups.get((p, 0.0), [None])[0]
         mean = float(np.mean([r["mean"] for r in runs]))
         summary.append(dict(p_plus=p, amplitude=a, seeds=len(runs), moving=float(np.mean([r["moving"] for r in runs])),
-                            mean=mean, ratio=mean / plain["mean"] if plain and plain["mean"] > MOVING_U_STAR else float("nan"),
+                            mean=mean,
+                            ratio=mean / plain["mean"] if plain and plain["mean"] > MOVING_U_STAR else float("nan"),
                             displaced=(min(r["displaced"] for r in runs), max(r["displaced"] for r in runs)),
                             plain_displaced=plain["displaced"] if plain else float("nan")))
     return summary

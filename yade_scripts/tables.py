@@ -118,22 +118,24 @@ def coupled_text():
 
 
 SWEEP_P_PLUS = (0.71, 1.0, 1.4, 3.6)   # below and near the mean-flow threshold, and Gyr & Schmid's slip
-SWEEP_AMPLITUDES = (2.0, 4.0, 6.0)      # u* at the top of the viscous layer (docs/physics.md)
+SWEEP_AMPLITUDES = (4.0, 6.0)           # u* at the top of the viscous layer (docs/physics.md), at every P+
 SWEEP_SEEDS = (1, 2)
+# (P+, amplitude, event seed): the weaker events that bracket the amplitude at which the grains go,
+# where A = 4 already moves them (P+ = 1.4); below it A = 4 and 6 move none, above it the bed moves anyway
+SWEEP_BRACKET = ((1.4, 2.0, 1),)
 
 
 def sweeps_text():
     """Case 5 quick-cell runs with sweep events (issue 16): each P+ without them, and with each
-    amplitude for two seeds of the event sequence, on the sweeps preset's bed of seed 1, each run
-    the preset's 200 t+ (two events at the default mean interval of 100 t+)."""
+    amplitude for two seeds of the event sequence, then SWEEP_BRACKET, on the sweeps preset's bed
+    of seed 1, each run the preset's 200 t+ (two events at the default mean interval of 100 t+)."""
     pre = PRESETS["sweeps"]
-    lines = []
-    for p in SWEEP_P_PLUS:
-        for amplitude, seed in [(0.0, 1)] + [(a, k) for a in SWEEP_AMPLITUDES for k in SWEEP_SEEDS]:
-            lines.append(f"sweep_A{amplitude:g}_s{seed}_case5_P{p:g}_seed1 5 {p:g} 'sweeps' 1 {pre.duration_t_plus:g} "
-                         f"{pre.ramp_t_plus:g} {amplitude:g} {seed}")
-    return table("sweeps", "quick runs with sweep events: amplitude 0 and three more, two event seeds", lines,
-                 COLUMNS + ("sweep_amplitude", "sweep_seed"))
+    events = [(0.0, 1)] + [(a, k) for a in SWEEP_AMPLITUDES for k in SWEEP_SEEDS]
+    runs = [(p, a, k) for p in SWEEP_P_PLUS for a, k in events] + list(SWEEP_BRACKET)
+    lines = [f"sweep_A{a:g}_s{k}_case5_P{p:g}_seed1 5 {p:g} 'sweeps' 1 {pre.duration_t_plus:g} "
+             f"{pre.ramp_t_plus:g} {a:g} {k}" for p, a, k in runs]
+    return table("sweeps", "quick runs with sweep events: amplitude 0, 4 and 6, two event seeds, and 2 at P+ = 1.4",
+                 lines, COLUMNS + ("sweep_amplitude", "sweep_seed"))
 
 
 CONVERGENCE = (("cell20", (1, 2), (1.4, 3.6, 7.1)), ("cell40", (1,), (1.4, 3.6)),   # the quick cell: quick/ensemble
