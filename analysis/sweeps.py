@@ -20,6 +20,7 @@ from analysis.style import plt, table_study
 from engines import sweeps
 
 MOVING_U_STAR = 1e-3      # the top layer "moves" when its mean streamwise velocity exceeds this (u*)
+STILL_U_STAR = 1e-5       # a bed whose mean after the ramp is below this is still (locked: 1e-13 to 1e-9); no ratio to it
 
 
 def events_of(run):
@@ -78,7 +79,7 @@ def by_amplitude(out):
     """For each (P+, amplitude): the event seeds' runs together, against the P+'s run without
     events (``plain``, None where it is missing): mean over the seeds of the time moving, the
     mean v_t+ and its ratio to the plain run's (nan where the plain bed is still: its mean below
-    MOVING_U_STAR), and the range of the spheres displaced."""
+    STILL_U_STAR), and the range of the spheres displaced."""
     groups = {}
     for r in out:
         groups.setdefault((r["p_plus"], r["amplitude"]), []).append(r)
@@ -88,7 +89,7 @@ def by_amplitude(out):
         mean = float(np.mean([r["mean"] for r in runs]))
         summary.append(dict(p_plus=p, amplitude=a, seeds=len(runs), moving=float(np.mean([r["moving"] for r in runs])),
                             mean=mean,
-                            ratio=mean / plain["mean"] if plain and plain["mean"] > MOVING_U_STAR else float("nan"),
+                            ratio=mean / plain["mean"] if plain and plain["mean"] > STILL_U_STAR else float("nan"),
                             displaced=(min(r["displaced"] for r in runs), max(r["displaced"] for r in runs)),
                             plain_displaced=plain["displaced"] if plain else float("nan")))
     return summary
@@ -108,7 +109,7 @@ def markdown(out, missing):
               for r in out]
     lines += ["", "Each amplitude, its event seeds together, against the run of the same P+ without events "
               f"(A = 0; the ratio is of the mean v_t+ after the ramp, nan where the bed without events is still, "
-              f"below {MOVING_U_STAR:g}):", "",
+              f"its mean below {STILL_U_STAR:g}):", "",
               "| P+ | amplitude, u* | seeds | time moving | mean v_t+ | ratio to A = 0 | displaced > 1 d (A = 0) |",
               "|---|---|---|---|---|---|---|"]
     lines += [f"| {g['p_plus']:g} | {g['amplitude']:g} | {g['seeds']} | {100 * g['moving']:.0f} % | {g['mean']:.3g} |"
