@@ -5,9 +5,9 @@
 
 ``harvest`` copies, for every complete run made from a clean commit, its timeseries.csv
 (gzipped: a 200 t+ run's is 0.37 MB plain), profiles.csv and meta.json, and each bed's
-bed.json, from results/<preset>/ into reference/<preset>/ in the same layout (no checkpoints, final states or VTK files); a bed's
-scene too when it is smaller than SCENE_LIMIT, so that the runs a table still lacks start
-from the same bed on any machine (a machine of other arithmetic settles another bed from
+bed.json, from results/<preset>/ into reference/<preset>/ in the same layout (no checkpoints,
+final states or VTK files); a bed's scene too when it is smaller than SCENE_LIMIT, so that the
+runs a table still lacks start from the same bed on any machine (a machine of other arithmetic settles another bed from
 the same seed: analysis/results.py machine), and its column tops (surface.csv). It never overwrites: a run already in reference/ with other contents is named
 and left alone. ``restore`` copies the reference runs of a preset into results/<preset>/
 where results/ has no complete run of that name, so the analysis (``run_all.sh
@@ -68,13 +68,14 @@ def _copy(files, source, target, pack=False):
     give the same bytes)."""
     os.makedirs(target, exist_ok=True)
     for name in files:
-        out = stored(name) if pack else _present(source, name)
+        here = _present(source, name)
+        out = stored(name) if pack else here
         tmp = os.path.join(target, f".tmp-{out}")
-        if out != _present(source, name):
+        if out != here:
             with open(tmp, "wb") as raw, gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0) as f:
                 f.write(_contents(source, name))
         else:
-            shutil.copyfile(os.path.join(source, out), tmp)
+            shutil.copyfile(os.path.join(source, here), tmp)
         os.replace(tmp, os.path.join(target, out))
 
 

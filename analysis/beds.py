@@ -3,10 +3,10 @@
     /usr/bin/python3 -m analysis.beds BED_FOLDER [BED_FOLDER ...] [--out FILE.md]
 
 Per bed: spheres, cloud method and fraction, how it settled (real contacts throughout, or soft
-first, K of --presettle, and the settling step's factor of --settle-step), threads, the settling time in t+ and wall
-seconds (and per t+), when the landed criterion (mean and largest speed) would first have
-held, the bulk concentration (mean slice concentration between 1 d above the floor and 2 d
-below the surface), the surface statistics (highest sphere top and the mean-top surface
+first, K of --presettle, and the settling step's factor of --settle-step), threads, the
+settling time in t+ and wall seconds (and per t+), when the landed criterion (mean and
+largest speed) would first have held, the bulk concentration (mean slice concentration
+between 1 d above the floor and 2 d below the surface), the surface statistics (highest sphere top and the mean-top surface
 above the floor, in d, and their difference), and the mean coordination number.
 """
 import argparse
@@ -44,12 +44,13 @@ def row(folder):
 
 
 def markdown(rows):
-    lines = ["| bed | spheres | cloud | settled | threads | status | settled at t+ | wall s | s per t+ | landed criterion at t+ |"
-             " bulk phi | highest top, d | mean top, d | difference, d | coordination |",
+    lines = ["| bed | spheres | cloud | settled | threads | status | settled at t+ | wall s | s per t+ |"
+             " landed criterion at t+ | bulk phi | highest top, d | mean top, d | difference, d | coordination |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         landed = f"{r['landed']:.1f}" if r["landed"] is not None else "not met"
-        lines.append(f"| {r['name']} | {r['n']} | {r['cloud']} {r['fraction']:g} | {r['method']} | {r['threads']} | {r['status']} |"
+        lines.append(f"| {r['name']} | {r['n']} | {r['cloud']} {r['fraction']:g} | {r['method']} | {r['threads']} |"
+                     f" {r['status']} |"
                      f" {r['t_plus']:.1f} | {r['wall']:.0f} | {r['wall'] / r['t_plus']:.1f} | {landed} |"
                      f" {r['bulk_phi']:.3f} | {r['top']:.2f} | {r['mean_top']:.2f} | {r['top'] - r['mean_top']:.2f} |"
                      f" {r['coordination']:.2f} |")

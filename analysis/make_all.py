@@ -11,7 +11,8 @@ import argparse
 import os
 import sys
 
-from analysis import contacts, figures, layout, report, results, runs as stored, sensitivity, shields, style, sweeps, table1
+from analysis import (contacts, figures, layout, report, results, runs as stored, sensitivity, shields, style, sweeps,
+                      table1)
 
 # presets with a study of their own: its table and figure go into the preset's report too
 # (heading, rows(table, root) -> (out, missing), markdown(out, missing), figure(out), figure name)

@@ -20,7 +20,7 @@ from analysis.style import plt, table_study
 from engines import sweeps
 
 MOVING_U_STAR = 1e-3      # the top layer "moves" when its mean streamwise velocity exceeds this (u*)
-STILL_U_STAR = 1e-5       # a bed whose mean after the ramp is below this is still (locked: 1e-13 to 1e-9); no ratio to it
+STILL_U_STAR = 1e-5       # a mean after the ramp below this is a still bed (locked: 1e-13 to 1e-9): no ratio to it
 
 
 def events_of(run):
@@ -28,9 +28,10 @@ def events_of(run):
     mean spanwise structure over the cell (engines/sweeps.py cell_mean: a cell narrower than the
     streak spacing feels an event between nearly 0 and 1 of its amplitude, by where its centre
     falls)."""
-    p = run.meta["params"]
-    s = sweeps.Sweeps(p.get("sweep_amplitude", 0.0), p.get("sweep_interval", 100.0), p.get("sweep_duration", 20.0),
-                      p.get("sweep_spacing", 100.0), p.get("sweep_inrush", 0.4), seed=p.get("sweep_seed", 1))
+    p, off = run.meta["params"], sweeps.Sweeps()          # engines/sweeps.py's defaults where a run lacks a column
+    s = sweeps.Sweeps(p.get("sweep_amplitude", off.amplitude_plus), p.get("sweep_interval", off.interval_plus),
+                      p.get("sweep_duration", off.duration_plus), p.get("sweep_spacing", off.spacing_plus),
+                      p.get("sweep_inrush", off.inrush_ratio), seed=p.get("sweep_seed", off.seed))
     starts, centres = sweeps.events(s)
     within = (starts < run.series["t_plus"][-1]) & (s.amplitude_plus > 0)
     width_plus = run.meta["cell_m"][1] / run.meta["case"]["length_unit_m"]
