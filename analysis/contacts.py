@@ -2,9 +2,11 @@
 
 The runs of yade_scripts/contacts.table: Case 5's quick bed of seed 1 and beds derived from
 it (yade_scripts/build_bed.py --from) with Young's modulus 10, 100 and 1000 times the step's,
-friction 0.3 and 0.7, restitution 0.3 and 0.9, each against the default bed's run at the same
-P+. The same grains in every bed, so a ratio is the contacts' effect, not the bed-to-bed
-spread; its 95 % interval combines the two runs' standard errors. analysis/convergence.py
+friction 0.3 and 0.7, restitution 0.3 and 0.9, and YADE's linear law (no dashpot), each
+against the default bed's run at the same P+; the linear law with a twisting slip limit
+against the linear law without one, so that ratio is twisting's alone. The same grains in
+every bed, so a ratio is the contacts' effect, not the bed-to-bed spread; its 95 % interval
+combines the two runs' standard errors. analysis/convergence.py
 writes the table and fig_contacts into results/convergence/.
 """
 import os
@@ -14,7 +16,8 @@ from analysis.layout import TABLES
 from analysis.style import save
 
 TABLE = os.path.join(TABLES, "contacts.table")
-TITLE = "Case 5 contacts: ratio to the default bed's run"
+TITLE = "Case 5 contacts: ratio to the base run (twisting: to the linear law's)"
+BASES = {"tw0.01": "linear", "tw0.1": "linear"}     # twisting against the same law without it
 
 
 def ratio_interval(r):
@@ -24,11 +27,13 @@ def ratio_interval(r):
 
 def markdown(out, missing):
     lines = ["## Contact parameters (Case 5, the quick bed of seed 1 and beds derived from it)", "",
-             "| variant | P+ | steady v_t+ | default contacts | ratio (95 %) | wall time (s) |", "|---|---|---|---|---|---|"]
+             "| variant | P+ | steady v_t+ | against | its v_t+ | ratio (95 %) | wall time (s) |",
+             "|---|---|---|---|---|---|---|"]
     for r in out:
         flag = "" if r["resolved"] else " (not resolved)"
-        lines.append(f"| {r['variant']} | {r['p_plus']:g} | {r['value']:.3g} +- {r['stderr']:.2g} | {r['base']:.3g} +- "
-                     f"{r['base_stderr']:.2g} | {r['ratio']:.3g} +- {ratio_interval(r):.2g}{flag} | {r['wall_s']:.0f} |")
+        lines.append(f"| {r['variant']} | {r['p_plus']:g} | {r['value']:.3g} +- {r['stderr']:.2g} | {r['base_variant']} | "
+                     f"{r['base']:.3g} +- {r['base_stderr']:.2g} | {r['ratio']:.3g} +- {ratio_interval(r):.2g}{flag} | "
+                     f"{r['wall_s']:.0f} |")
     return "\n".join(lines + stored.left_out(missing)) + "\n"
 
 
@@ -38,7 +43,7 @@ def figure(out):
 
 def section(root, folder, table=TABLE):
     """The contact table's markdown (and fig_contacts in ``folder``), or "" without a complete pair."""
-    out, missing = sensitivity.rows(table, root)
+    out, missing = sensitivity.rows(table, root, BASES)
     if not out:
         return ""
     save(figure(out), folder, "fig_contacts")

@@ -28,21 +28,25 @@ def variant(description):
 BASE = "base"
 
 
-def rows(table, root):
-    lines = read_table(table)
-    base_of = {r["P_plus"]: r for r in lines if variant(r["description"]) == BASE}
+def rows(table, root, bases=None):
+    """Each variant's run against its base's at the same P+: the variant named in ``bases``
+    ({variant: its base variant}), else the base run."""
+    lines, bases = read_table(table), bases or {}
+    by_name = {(variant(r["description"]), r["P_plus"]): r for r in lines}
     out, missing = [], []
     for r in lines:
-        p = r["P_plus"]
-        if variant(r["description"]) == BASE or p not in base_of:
+        p, name = r["P_plus"], variant(r["description"])
+        base_row = by_name.get((bases.get(name, BASE), p))
+        if name == BASE or base_row is None:
             continue
         run, status = stored.load_run(run_folder(root, r["preset"], r["description"]))
-        base, base_status = stored.load_run(run_folder(root, base_of[p]["preset"], base_of[p]["description"]))
+        base, base_status = stored.load_run(run_folder(root, base_row["preset"], base_row["description"]))
         if run is None or base is None:
             missing.append(f"{r['description']} ({status if run is None else 'base ' + base_status})")
             continue
         s, b = figures.steady_of(run), figures.steady_of(base)
-        out.append(dict(variant=variant(r["description"]), p_plus=p, value=s.value, stderr=s.stderr, base=b.value,
+        out.append(dict(variant=name, base_variant=bases.get(name, BASE), p_plus=p, value=s.value, stderr=s.stderr,
+                        base=b.value,
                         base_stderr=b.stderr, ratio=s.value / b.value if b.value > 0 else float("nan"),
                         resolved=s.resolved and b.resolved, wall_s=run.meta["wall_time_s"]))
     return out, missing

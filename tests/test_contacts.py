@@ -5,7 +5,7 @@ import pytest
 
 from engines import contacts, units
 from engines.contacts import Contacts
-from yade_scripts import params, study
+from yade_scripts import params, study, tables
 from analysis.layout import bed_folder
 
 
@@ -53,9 +53,10 @@ def test_a_cluster_plan_has_a_run_array_per_contact_bed(tmp_path):
     from yade_scripts import slurm
     folder, files, jobs = slurm.plan(slurm.options(["--preset", "contacts", "--results", str(tmp_path)]))
     arrays = [j for j in jobs if j[0].startswith("runs-")]
-    assert len(arrays) == len({j[0] for j in arrays}) == 8
+    variants = len(tables.CONTACT_VARIANTS)
+    assert len(arrays) == len({j[0] for j in arrays}) == variants
     beds = files["beds.txt"].splitlines()
-    assert len(beds) == 8 and sum("--from" in b for b in beds) == 7
+    assert len(beds) == variants and sum("--from" in b for b in beds) == variants - 1
     assert all(after == [("beds", k)] for k, (_, _, _, after) in enumerate(
         sorted(arrays, key=lambda j: j[3][0][1])))
 
@@ -64,3 +65,14 @@ def test_contacts_of_a_row_a_run_or_a_bed_record():
     """A field the mapping lacks takes the default: a table row without the columns, an older bed record."""
     assert Contacts.of({}) == Contacts() and Contacts.of(dict(friction=0.5, restitution=0.65)) == Contacts()
     assert Contacts.of(dict(young_factor=10, friction=0.3, restitution=0.9, case=5)) == Contacts(10.0, 0.3, 0.9)
+    assert Contacts.of(dict(restitution=1, law="linear", twist=0)) == Contacts(restitution=1.0, law="linear")
+
+
+def test_a_twisting_bed_is_derived_with_its_law():
+    row = dict(preset="contacts", case=5, seed=1, restitution=1, law="linear", twist=0.01)
+    bed = study.bed_of(row)
+    assert bed_folder("r", *bed).endswith("contacts/beds/case5_linear_tw0.01_seed1")
+    command = study.bed_command(bed, "r")
+    assert command[command.index("--law") + 1] == "linear" and command[command.index("--twist") + 1] == "0.01"
+    with pytest.raises(ValueError, match="^restitution: 0.65 not allowed with law 'linear'"):
+        params.check(dict(row, restitution=0.65))

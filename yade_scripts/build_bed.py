@@ -15,10 +15,10 @@ reloaded, as flow runs do): a build killed, or stopped by ``--max-t-plus`` with 
 (with a larger ``--max-t-plus``), and a build that settled is not built again.
 
 A bed of other contacts than the default (``--young-factor``, ``--friction``,
-``--restitution``; engines/contacts.py) is either settled from its own cloud, or, with
+``--restitution``, ``--law``, ``--twist``; engines/contacts.py) is either settled from its own cloud, or, with
 ``--from BASE``, derived from the settled default bed BASE of the same preset, case, seed and
 u* (built first, in this process, if missing; waited for if another process builds it): the
-same grains given the new friction and restitution (every contact remade by the new
+same grains given the new friction, restitution and law (every contact remade by the new
 functors), stiffened in place in stages to the new modulus (yade_scripts/settling.py), and
 settled to rest again. A derived bed isolates the contacts from the bed-to-bed spread.
 
@@ -72,8 +72,8 @@ def parse(argv):
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--convention", default="u_star", help=f"one of {', '.join(units.CONVENTIONS)}")
     p.add_argument("--u-star", type=float, default=0.0, help=f"{params.SPEC['u_star'].meaning}")
-    for name in ("young_factor", "friction", "restitution"):
-        p.add_argument("--" + name.replace("_", "-"), type=float, default=params.SPEC[name].default,
+    for name in params.CONTACT_FIELDS:
+        p.add_argument("--" + name.replace("_", "-"), type=type(params.SPEC[name].default), default=params.SPEC[name].default,
                        help=params.SPEC[name].meaning)
     p.add_argument("--from", dest="from_", metavar="BASE", default=None,
                    help="derive the bed from the settled default-contact bed in BASE (built first if missing)")
@@ -109,12 +109,16 @@ def parse(argv):
         p.exit(2, f"error: preset: {a.preset!r} not allowed ({', '.join(PRESETS)})\n")
     a.presettle = preset(a.preset).presettle if a.presettle is None else a.presettle
     a.settle_step = preset(a.preset).settle_step if a.settle_step is None else a.settle_step
-    for name in ("u_star", "young_factor", "friction", "restitution"):
+    for name in ("u_star",) + params.CONTACT_FIELDS:
         if not params.SPEC[name].ok(getattr(a, name)):
             p.exit(2, f"error: {name.replace('_', '-')}: {getattr(a, name)} not allowed ({params.SPEC[name].allowed})\n")
-    a.contacts = Contacts(a.young_factor, a.friction, a.restitution)
+    try:
+        a.contacts = Contacts(*(getattr(a, name) for name in params.CONTACT_FIELDS))
+    except ValueError as e:
+        p.exit(2, f"error: {e}\n")
     if a.from_ is not None and a.contacts == Contacts():
-        p.exit(2, "error: from: a bed derived from another needs other contacts (--young-factor, --friction or --restitution)\n")
+        p.exit(2, "error: from: a bed derived from another needs other contacts (--young-factor, --friction, "
+                  "--restitution, --law or --twist)\n")
     a.case_ = units.case(a.case, a.convention, a.u_star or None) if 1 <= a.case <= 6 else None
     if a.max_t_plus is None and a.case_ is not None:
         a.max_t_plus = MAX_T_PLUS * units.case(a.case, a.convention).time / a.case_.time
@@ -178,8 +182,7 @@ def settling_engines(case, args, meta, soft):
     fluid = args.medium == "fluid"
     refresh = settling.refresh_s(case)
     runner = coupling.runner(hydro, max(1, int(round(refresh / O.dt)))) if fluid else None
-    O.engines = scene.engines(runner, damping=args.damping if fluid else args.vacuum_damping,
-                              restitution=args.contacts.restitution)
+    O.engines = scene.engines(runner, damping=args.damping if fluid else args.vacuum_damping, contacts=args.contacts)
     O.tags["settle_undamped_from"] = "-1"       # the check from which the fluid settles undamped
     O.tags["settle_real_from"] = "-1"           # the check from which the contacts are the real ones
     O.tags["real_young"], O.tags["real_dt"] = repr(meta["young_pa"]), repr(meta["dt_s"])
@@ -205,7 +208,14 @@ def derive(args):
     O.load(os.path.join(args.from_, "bed.yade.gz"))
     grain = next(m for m in O.materials if m.label == "grain")
     grain.frictionAngle = math.atan(args.contacts.friction)
-    if (args.contacts.friction, args.contacts.restitution) != (found[4].friction, found[4].restitution):
+    if args.contacts.law != found[4].law:       # every sphere given the new law's material, at the base's modulus
+        grain.label = "base"
+        grain = scene.grain_material(case, args.contacts, grain.young)
+        O.materials.append(grain)
+        for b in O.bodies:
+            b.material = grain
+    if (args.contacts.friction, args.contacts.restitution, args.contacts.law) != (
+            found[4].friction, found[4].restitution, found[4].law):
         O.interactions.clear()                    # remade at the next step, by the new engines' fresh collider
     meta = dict(scene.contact_record(case, args.contacts), **{k: base[k] for k in BASE_FIELDS},
                 derived_from=dict(folder=args.from_, git_commit=base["git_commit"], t_plus=O.time / case.time))

@@ -9,7 +9,7 @@ import warnings
 
 import numpy as np
 
-from yade_scripts import scene
+from yade_scripts import params, scene
 from yade import O
 
 from analysis import results
@@ -29,8 +29,7 @@ def check_bed(folder, case, contacts=Contacts()):
     bed = results.read_json(record) if os.path.exists(record) else None
     own = "" if case.u_star == units.case(case.case, case.convention).u_star else f" --u-star {case.u_star!r}"
     if contacts != Contacts():
-        own += (f" --young-factor {contacts.young_factor:g} --friction {contacts.friction:g} --restitution "
-                f"{contacts.restitution:g} --from ITS_DEFAULT_CONTACT_BED")
+        own += " " + " ".join(params.contact_options(contacts)) + " --from ITS_DEFAULT_CONTACT_BED"
     if bed is not None and bed.get("status", "settled") != "settled":
         raise SystemExit(f"bed: {folder} is not settled ({bed['settle']['why_not']}); continue "
                          f"it with yade_scripts/build_bed.py --case {case.case}{own} --out {folder} --max-t-plus LARGER")
@@ -206,7 +205,7 @@ PROFILE_DECAY_D = 6.0     # the decay depth is looked for this many d below the 
 def install(case, bed, surface, p_plus, iter_period, **options):
     """Replace the bed's engines by the flow run's; returns the coupling parameters."""
     hydro = hydro_params(case, bed, surface, p_plus, iter_period=iter_period, **options)
-    O.engines = scene.engines(coupling.runner(hydro, iter_period), restitution=bed["restitution"])
+    O.engines = scene.engines(coupling.runner(hydro, iter_period), contacts=Contacts.of(bed))
     return hydro
 
 

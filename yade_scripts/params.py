@@ -8,7 +8,7 @@ import os
 from dataclasses import dataclass
 
 from engines import brinkman, concentration, forces, measures, profile, units
-from engines.contacts import Contacts
+from engines.contacts import Contacts, LAWS
 from analysis.layout import PRESETS
 
 PHI_MAX = 0.64                 # random close packing: the densest bed the drag sees
@@ -70,6 +70,10 @@ SPEC = {
                       _number(0, 2)),
     "restitution": Param(Contacts().restitution, "normal restitution coefficient of the bed and its run",
                          "0.05 <= restitution <= 1", _number(0.05, 1)),
+    "law": Param(Contacts().law, "contact law of the bed and its run: Hertz with a dashpot, or YADE's linear law with a "
+                 "slip-limited twist and no dashpot (restitution 1; engines/contacts.py)", ", ".join(LAWS), _one_of(LAWS)),
+    "twist": Param(Contacts().twist, "twisting slip limit over r |F_n|, law linear only (0: no twisting moment)",
+                   "0 <= twist <= 1", _number(0, 1)),
     "convention": Param("u_star", "how Table 1 is read (engines/units.py)", ", ".join(units.CONVENTIONS), _one_of(units.CONVENTIONS)),
     "checkpoint_t_plus": Param(5.0, "checkpoint interval, t+", "0.1 <= checkpoint_t_plus <= 10000", _number(0.1, 1e4)),
     "results_root": Param("results", "folder holding <preset>/beds and <preset>/runs", "a folder path", lambda v: isinstance(v, str) and v != ""),
@@ -102,8 +106,16 @@ def check(row):
     for name, p in SPEC.items():
         if not p.ok(values[name]):
             raise ValueError(f"{name}: {values[name]!r} not allowed ({p.allowed})")
-    limit = max_iter_period(run_case(values), Contacts.of(values))
+    limit = max_iter_period(run_case(values), Contacts.of(values))   # ValueError names a field the law rules out
     if values["iter_period"] > limit:
         raise ValueError(f"iter_period: {values['iter_period']} breaks the drag's explicit-stability limit for case "
                          f"{values['case']} (allowed: 1 to {limit}, i.e. refresh <= drag response time in a packed bed)")
     return values
+
+
+CONTACT_FIELDS = ("young_factor", "friction", "restitution", "law", "twist")
+
+
+def contact_options(contacts):
+    """yade_scripts/build_bed.py's options naming ``contacts``."""
+    return [x for name in CONTACT_FIELDS for x in ("--" + name.replace("_", "-"), str(getattr(contacts, name)))]

@@ -2,8 +2,9 @@
 
 Contacts follow the paper's Eqs. 14-17: Hertz normal force with Tsuji rate damping for a
 constant restitution e = 0.65, Cundall-Strack sliding, no rolling resistance. Twisting
-resistance is left out: YADE's Mindlin law offers only an elastic twisting spring with no
-slip limit and no damping, not the paper's spring-dashpot-slider (docs/physics.md).
+resistance is left out of that law: YADE's Mindlin law offers only an elastic twisting spring
+with no slip limit and no damping, not the paper's spring-dashpot-slider (docs/physics.md). The
+"linear" law (engines/contacts.py) has a slip-limited twist, for measuring what twisting does.
 """
 import math
 
@@ -11,39 +12,71 @@ import numpy as np
 
 from analysis import results
 from engines import coupling, measures, units
-from engines.contacts import Contacts, POISSON, PWAVE_FRACTION, young_for_step
+from engines.contacts import Contacts, POISSON, PWAVE_FRACTION, TWIST_STIFFNESS, young_for_step
 from engines.yade_boot import VERSION  # noqa: F401  (YADE's version, for the records)
-from yade import (O, Matrix3, Vector3, utils, FrictMat, ForceResetter, InsertionSortCollider,
-                  Bo1_Sphere_Aabb, InteractionLoop, Ig2_Sphere_Sphere_ScGeom,
+from yade import (O, Matrix3, Vector3, utils, FrictMat, CohFrictMat, ForceResetter, InsertionSortCollider,
+                  Bo1_Sphere_Aabb, InteractionLoop, Ig2_Sphere_Sphere_ScGeom, Ig2_Sphere_Sphere_ScGeom6D,
                   Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin,
+                  Ip2_CohFrictMat_CohFrictMat_CohFrictPhys, Law2_ScGeom6D_CohFrictPhys_CohesionMoment,
                   NewtonIntegrator)
-
 
 
 def contact_record(case, contacts):
     """The record of a bed's contacts (bed.json "young_pa", "friction", ...): its step and modulus."""
     dt = contacts.dt_plus() * case.time
+    twisting = (f"slip-limited at {contacts.twist:g} r |Fn|, spring {TWIST_STIFFNESS:g} ks r1 r2" if contacts.twist
+                else "none")
     return dict(contacts.record(), dt_s=dt, dt_plus=contacts.dt_plus(), young_pa=young_for_step(case.rho_grain, case.d, dt),
-                poisson=POISSON, pwave_fraction=PWAVE_FRACTION, twisting="none", rolling="none")
+                poisson=POISSON, pwave_fraction=PWAVE_FRACTION, twisting=twisting, rolling="none")
+
+
+def grain_material(case, contacts, young):
+    """The material of every sphere (bed, floor and lid): FrictMat for the Hertz law, CohFrictMat
+    without cohesion or rolling moment, with the twist of ``contacts``, for the linear law."""
+    common = dict(young=young, poisson=POISSON, density=case.rho_grain, frictionAngle=math.atan(contacts.friction),
+                  label="grain")
+    if contacts.law == "hertz":
+        return FrictMat(**common)
+    return CohFrictMat(isCohesive=False, momentRotationLaw=contacts.twist > 0, alphaKr=0.0, etaRoll=-1.0,
+                       alphaKtw=TWIST_STIFFNESS, etaTwist=contacts.twist, **common)
 
 
 def contact_setup(case, contacts=Contacts()):
     """Set O.dt from the contacts' step and add the grain material; returns its record."""
     record = contact_record(case, contacts)
     O.dt = record["dt_s"]
-    O.materials.append(FrictMat(young=record["young_pa"], poisson=POISSON, density=case.rho_grain,
-                                frictionAngle=math.atan(contacts.friction), label="grain"))
+    O.materials.append(grain_material(case, contacts, record["young_pa"]))
     return record
 
 
-def engines(hydro_runner, damping=0.0, gravity=units.GRAVITY, restitution=Contacts().restitution):
+def contact_functors(contacts):
+    """(geometry, physics, law) functors of the contacts' law; the linear law's moment law runs
+    without cohesion and incrementally, as its slip limit needs."""
+    if contacts.law == "hertz":
+        return (Ig2_Sphere_Sphere_ScGeom(), Ip2_FrictMat_FrictMat_MindlinPhys(en=contacts.restitution),
+                Law2_ScGeom_MindlinPhys_Mindlin())
+    return (Ig2_Sphere_Sphere_ScGeom6D(), Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(),
+            Law2_ScGeom6D_CohFrictPhys_CohesionMoment(always_use_moment_law=True, useIncrementalForm=True))
+
+
+def scale_stiffness(ratio):
+    """Scale every real contact's stiffness in place (Hertz kno, kso; linear kn, ks, ktw: all
+    proportional to E), so no contact is remade and none jumps."""
+    if ratio == 1.0:
+        return
+    for i in O.interactions:
+        if i.isReal:
+            for name in ("kno", "kso") if hasattr(i.phys, "kno") else ("kn", "ks", "ktw"):
+                setattr(i.phys, name, getattr(i.phys, name) * ratio)
+
+
+def engines(hydro_runner, damping=0.0, gravity=units.GRAVITY, contacts=Contacts()):
     """The engine list: contacts, then the fluid forces (if any), then integration."""
+    geometry, physics, law = contact_functors(contacts)
     return [e for e in (
         ForceResetter(),
         InsertionSortCollider([Bo1_Sphere_Aabb()]),
-        InteractionLoop([Ig2_Sphere_Sphere_ScGeom()],
-                        [Ip2_FrictMat_FrictMat_MindlinPhys(en=restitution)],
-                        [Law2_ScGeom_MindlinPhys_Mindlin()]),
+        InteractionLoop([geometry], [physics], [law]),
         hydro_runner,
         NewtonIntegrator(gravity=(0, 0, -gravity), damping=damping, label="newton"),
     ) if e is not None]

@@ -29,8 +29,8 @@ def refresh_s(case):
 def soften(k, runner, stage=0, stages=1):
     """Stage ``stage`` of ``stages`` on the way from grains k^2 times softer on a k times longer
     step (stage 0) to the real contacts (stage = stages): the same collision time in steps, the
-    fluid refreshed at the same interval. Between stages every contact's Hertz coefficients
-    (kno, kso, proportional to E) are scaled in place, so no contact is remade and none jumps:
+    fluid refreshed at the same interval. Between stages every contact's stiffness is scaled in
+    place (scene.scale_stiffness), so no contact is remade and none jumps:
     the step shrinks first, then the stiffness grows. The step is never shorter than
     step_factor() times the real one."""
     grain = next(m for m in O.materials if m.label == "grain")
@@ -39,10 +39,7 @@ def soften(k, runner, stage=0, stages=1):
     ratio = real_young / soft ** 2 / grain.young
     O.dt = real_dt * max(soft, step_factor())
     grain.young = real_young / soft ** 2
-    for i in O.interactions:
-        if i.isReal:
-            i.phys.kno *= ratio
-            i.phys.kso *= ratio
+    scene.scale_stiffness(ratio)
     if runner is not None:                  # the same refresh interval in time as the default contacts'
         refresh = float(O.tags["settle_refresh_s"]) if "settle_refresh_s" in O.tags.keys() else ITER_PERIOD * real_dt
         runner.iterPeriod = max(1, int(round(refresh / O.dt)))

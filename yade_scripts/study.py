@@ -69,8 +69,7 @@ def bed_command(bed, root="results"):
     """The build_bed.py command line of a bed (also what a SLURM bed task runs); a bed of other
     contacts is derived from its base bed, which the same command builds first if missing."""
     contacts = bed[4]
-    variant = ["--from", bed_folder(root, *base_of(bed)), "--young-factor", repr(contacts.young_factor),
-               "--friction", repr(contacts.friction), "--restitution", repr(contacts.restitution)]
+    variant = ["--from", bed_folder(root, *base_of(bed))] + params.contact_options(contacts)
     return [os.path.join(HERE, "build_bed.py"), "--preset", bed[0], "--case", str(bed[1]), "--seed", str(bed[2]),
             "--out", bed_folder(root, *bed), "--extra-t-plus", f"{preset(bed[0]).extra_settle_t_plus:g}"] + (
             ["--u-star", repr(bed[3])] if bed[3] else []) + (variant if contacts != Contacts() else [])

@@ -177,22 +177,29 @@ def shields_text():
 
 
 CONTACT_P_PLUS = (3.6, 1.4)
-# (name, young_factor, friction, restitution): the quick bed of seed 1 with one contact parameter changed
-CONTACT_VARIANTS = (("base", 1, 0.5, 0.65), ("E10", 10, 0.5, 0.65), ("E100", 100, 0.5, 0.65), ("E1000", 1000, 0.5, 0.65),
-                    ("mu0.3", 1, 0.3, 0.65), ("mu0.7", 1, 0.7, 0.65), ("e0.3", 1, 0.5, 0.3), ("e0.9", 1, 0.5, 0.9))
+# (name, young_factor, friction, restitution, law, twist): the quick bed of seed 1 with one contact parameter changed
+CONTACT_VARIANTS = (("base", 1, 0.5, 0.65, "hertz", 0), ("E10", 10, 0.5, 0.65, "hertz", 0),
+                    ("E100", 100, 0.5, 0.65, "hertz", 0), ("E1000", 1000, 0.5, 0.65, "hertz", 0),
+                    ("mu0.3", 1, 0.3, 0.65, "hertz", 0), ("mu0.7", 1, 0.7, 0.65, "hertz", 0),
+                    ("e0.3", 1, 0.5, 0.3, "hertz", 0), ("e0.9", 1, 0.5, 0.9, "hertz", 0),
+                    ("linear", 1, 0.5, 1, "linear", 0), ("tw0.01", 1, 0.5, 1, "linear", 0.01),
+                    ("tw0.1", 1, 0.5, 1, "linear", 0.1))
 
 
 def contacts_text():
     """Case 5 on the quick cell's bed of seed 1 with other contacts (issue 12), each bed derived
     from the default one (yade_scripts/build_bed.py --from): Young's modulus 10-1000 times the
-    step's, friction 0.3 and 0.7, restitution 0.3 and 0.9. The fluid refresh keeps the default's
+    step's, friction 0.3 and 0.7, restitution 0.3 and 0.9; and the linear law without twisting
+    and with a twisting slip limit of 0.01 r |F_n| (the Hertz full-slip torque at the bed's
+    largest overlap, engines/contacts.py twist_slip_limit) and ten times that, a bound (analysis/
+    contacts.py compares them with the linear law's run). The fluid refresh keeps the default's
     interval in time: 50 sqrt(young_factor) of the shorter steps."""
     pre = PRESETS["contacts"]
     lines = [f"contacts_{name}_case5_P{p:g}_seed1 5 {p:g} 'contacts' 1 {pre.duration_t_plus:g} {pre.ramp_t_plus:g} "
-             f"{factor} {mu} {e} {round(SPEC['iter_period'].default * factor ** 0.5)}"
-             for name, factor, mu, e in CONTACT_VARIANTS for p in CONTACT_P_PLUS]
-    return table("contacts", "Case 5's quick bed of seed 1 with other contacts: modulus, friction, restitution",
-                 lines, COLUMNS + ("young_factor", "friction", "restitution", "iter_period"))
+             f"{factor} {mu} {e} '{law}' {twist} {round(SPEC['iter_period'].default * factor ** 0.5)}"
+             for name, factor, mu, e, law, twist in CONTACT_VARIANTS for p in CONTACT_P_PLUS]
+    return table("contacts", "Case 5's quick bed of seed 1 with other contacts: modulus, friction, restitution, "
+                 "twisting", lines, COLUMNS + ("young_factor", "friction", "restitution", "law", "twist", "iter_period"))
 
 
 def generated():
