@@ -142,14 +142,16 @@ CONVERGENCE = (("cell20", (1, 2), (1.4, 3.6, 7.1)), ("cell40", (1,), (1.4, 3.6))
                ("depth12", (1,), (1.4, 3.6)), ("depth32", (1,), (1.4, 3.6)),      # cell20's 6 d bed deeper
                ("cell20soft", (1,), (3.6, 1.4)),         # the 20 x 12 d rung of the soft beds' ladder
                ("cell40", (2,), (3.6, 1.4)),             # a second 40 x 24 d bed (session 7)
-               ("cell20soft", (2,), (3.6, 1.4)))         # a second bed on the soft ladder's 20 x 12 d rung (session 8)
+               ("cell20soft", (2,), (3.6, 1.4)),         # a second bed on the soft ladder's 20 x 12 d rung (session 8)
+               ("cell40", (3,), (3.6,)), ("depth32", (2,), (3.6,)))   # third 40 x 24 d bed, second at the paper's depth
 
 
 def convergence_text():
     """Case 5 on larger cells at the quick depth, beds settled from their own seeds (issue 12);
     with the quick and ensemble runs (the 10 x 6 d cell, seeds 1-3) analysis.convergence fits C1."""
-    return table("convergence", "Case 5 on 20 x 12 d and 40 x 24 d cells (two beds each) at the quick depth, on "
-                                "20 x 12 d beds 12 d and 14.5 d (32 wall units) deep, and on two 20 x 12 d beds pre-settled soft",
+    return table("convergence", "Case 5 on 20 x 12 d and 40 x 24 d cells (two or three beds each) at the quick "
+                                "depth, on 20 x 12 d beds 12 d and 14.5 d (32 wall units) deep, and on two 20 x 12 d beds "
+                                "pre-settled soft",
                  [f"{name}_" + run_line(5, p, name, seed) for name, seeds, ps in CONVERGENCE for seed in seeds for p in ps])
 
 
