@@ -13,9 +13,9 @@ and P+ and fits
     v_t+(A) = v_inf + b / sqrt(A)                                                    (C1)
 
 by weighted least squares, each area weighted by the variance of its mean (the bed-to-bed
-spread over its beds where it has several; for a single bed, the ladder's pooled relative
-bed-to-bed spread, since its run's own standard error says nothing of how far another bed
-would be, or the run's standard error where that is larger): the leading
+spread over its beds, but never below the ladder's pooled relative bed-to-bed spread over the
+square root of their number: a single bed's run's standard error says nothing of how far
+another bed would be, and two or three beds can agree by chance): the leading
 finite-size term of a quantity set by fluctuations of N ~ A grains. The paper's domain,
 400 x 100 wall units, is A = 40 000 / d+^2 d^2 (8 264 d^2 for Case 5); the extrapolated
 value there and at A -> infinity come with 95 % intervals from the fit's covariance, scaled
@@ -95,13 +95,16 @@ def bed_spread(named):
 
 
 def widened(named, spread):
-    """preset_points' rows with a single bed's sigma raised to ``spread`` times its value."""
-    return [(name, h, v, max(s, spread * v) if n == 1 and spread else s, n) for name, h, v, s, n in named]
+    """preset_points' rows with each sigma raised to at least ``spread`` times its value over
+    sqrt(beds): a single bed's run's standard error says nothing of another bed, and two or
+    three beds can agree by chance (two 40 x 24 d beds within 1.6 %: their standard error alone
+    would weigh that area ten times the others)."""
+    return [(name, h, v, max(s, spread * v / np.sqrt(n)) if spread else s, n) for name, h, v, s, n in named]
 
 
 def points(root, p_plus, presets, case=5):
     """([(area in d^2, mean steady v_t+, its sigma, beds)], bed spread) of a ladder's runs at this P+;
-    a single bed's sigma is the ladder's bed-to-bed spread where it has an area with several beds."""
+    no area's sigma below the ladder's bed-to-bed spread over sqrt(beds) (widened)."""
     named = preset_points(root, p_plus, presets, case)
     spread = bed_spread(named)
     return [(layout.PRESETS[name].length * layout.PRESETS[name].width, v, s, n)
@@ -124,9 +127,10 @@ def markdown(title, p_plus, pts, result, d_plus, spread=None):
     lines = [f"### {title[0].upper() + title[1:]}, P+ = {p_plus:g}", "", "| cell area, d^2 | beds | steady v_t+ | sigma of the mean |",
              "|---|---|---|---|"]
     lines += [f"| {a:g} | {n} | {v:.4g} | {s:.2g} |" for a, v, s, n in pts]
-    if spread and any(n == 1 for *_, n in pts):
-        lines += ["", f"A single bed's sigma: the bed-to-bed spread of the areas with several beds, {100 * spread:.2g} % "
-                      "(pooled relative standard deviation), where its run's own standard error is smaller."]
+    if spread:
+        lines += ["", f"No sigma below the bed-to-bed spread of the areas with several beds, {100 * spread:.2g} % "
+                      "(pooled relative standard deviation), over the square root of the beds: a single run's "
+                      "standard error says nothing of another bed, and a few beds can agree by chance."]
     if isinstance(result, str):
         return "\n".join(lines + ["", result, ""])
     paper, inf = result.at(reference.paper_area(d_plus)), result.at(np.inf)

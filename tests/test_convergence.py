@@ -73,16 +73,29 @@ def test_contact_variants_are_tabulated_against_the_default_bed_with_intervals(t
     rows = [line.split(" | ") for line in text.splitlines() if line.startswith("| E100 |")]
     assert len(rows) == 2 and "contacts_E1000_case5_P3.6_seed1 (no results)" in text
     for row in rows:
-        ratio, half = (float(x) for x in row[4].split(" +- "))
+        assert row[3] == "base"
+        ratio, half = (float(x) for x in row[5].split(" +- "))
         assert abs(ratio - 0.5) < 0.02 and 0 < half < 0.05
     assert (tmp_path / "convergence" / "fig_contacts.png").exists()
 
 
-def test_a_single_bed_carries_the_pooled_bed_to_bed_spread():
+def test_no_area_is_surer_than_the_pooled_bed_to_bed_spread_allows():
     # (preset, H+, mean, sigma of the mean, beds): relative sds 0.1 (3 beds) and 0.2 (2 beds)
     named = [("a", 15, 1.0, 0.1 / np.sqrt(3), 3), ("b", 15, 2.0, 0.4 / np.sqrt(2), 2), ("c", 15, 4.0, 0.001, 1)]
     spread = convergence.bed_spread(named)
     assert spread == pytest.approx(np.sqrt((2 * 0.1 ** 2 + 1 * 0.2 ** 2) / 3))
     wide = convergence.widened(named, spread)
-    assert wide[:2] == named[:2] and wide[2][3] == pytest.approx(4.0 * spread)
+    assert wide[0][3] == pytest.approx(spread / np.sqrt(3)) and wide[1] == named[1]    # a's beds agree better than b's
+    assert wide[2][3] == pytest.approx(4.0 * spread)
     assert convergence.bed_spread(named[2:]) is None and convergence.widened(named[2:], None) == named[2:]
+
+
+def test_twisting_is_measured_against_the_same_law_without_it(tmp_path):
+    root = str(tmp_path)
+    for name, v in (("base", 1.2), ("linear", 0.6), ("tw0.1", 0.9)):
+        synthetic.write_run(root, "contacts", 5, 3.6, v, name=f"contacts_{name}_case5_P3.6_seed1", noise=0.02, seed=1)
+    assert convergence.main(["--results", root]) == 0
+    text = open(tmp_path / "convergence" / "convergence.md").read()
+    rows = {line.split(" | ")[0]: line.split(" | ") for line in text.splitlines() if line.startswith(("| linear", "| tw0.1"))}
+    assert rows["| linear"][3] == "base" and abs(float(rows["| linear"][5].split(" +- ")[0]) - 0.5) < 0.02
+    assert rows["| tw0.1"][3] == "linear" and abs(float(rows["| tw0.1"][5].split(" +- ")[0]) - 1.5) < 0.05
