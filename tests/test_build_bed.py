@@ -46,6 +46,18 @@ def test_a_bed_stopped_not_settled_goes_on_to_the_same_bed(one_go, tmp_path):
     assert not (out / "settling").exists()
 
 
+def test_remade_contacts_keep_a_resumed_build_the_build_in_one_go(one_go, tmp_path):
+    """--remake-contacts clears every contact after each checkpoint's reload, in one go and resumed alike."""
+    one, parts = tmp_path / "one", tmp_path / "parts"
+    done = build(one, "--checkpoint-t-plus", "2", "--remake-contacts")
+    assert done.returncode == 0, done.stderr[-2000:]
+    first = build(parts, "--checkpoint-t-plus", "2", "--remake-contacts", "--max-t-plus", "4")
+    assert first.returncode != 0 and (parts / "settling").is_dir()
+    assert build(parts, "--checkpoint-t-plus", "2", "--remake-contacts").returncode == 0
+    assert record(parts) == record(one) and record(one)["remake_contacts"] is True
+    assert record(one)["settle"]["history"] != record(one_go)["settle"]["history"]     # the contacts were remade
+
+
 def test_the_column_tops_give_the_recorded_surfaces(one_go):
     tops = results.read_csv(str(one_go / "surface.csv"))["top_m"]
     surface = results.read_json(str(one_go / "bed.json"))["surface_m"]

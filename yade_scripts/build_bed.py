@@ -85,6 +85,9 @@ def parse(argv):
     p.add_argument("--settle-step", type=float, default=None,
                    help="settle on a step at least this many times the runs' (1-4; default: the preset's); the saved bed "
                         "has the runs' step")
+    p.add_argument("--remake-contacts", action="store_true",
+                   help="after each settling checkpoint's reload, remake every contact from the positions (tangential "
+                        "history lost; a reloaded scene's contact loop is up to 1.7 times slower, bench/reload.py)")
     p.add_argument("--damping", type=float, default=0.0,
                    help="numerical damping in fluid until first at rest, then off until at rest again (0-0.9)")
     p.add_argument("--cloud", choices=CLOUDS, default=CLOUDS[0], help="how the initial cloud is drawn")
@@ -189,6 +192,7 @@ def settling_engines(case, args, meta, soft):
     O.tags["settle_refresh_s"] = repr(refresh)
     O.tags["settle_stage"], O.tags["settle_soft"] = "0", repr(float(soft))
     O.tags["settle_step"] = repr(float(args.settle_step))
+    O.tags["settle_remake_contacts"] = "1" if args.remake_contacts else "0"
     settling.soften(soft, runner)                # soft = 1 and settle_step = 1 leave the scene as it is
 
 
@@ -272,7 +276,7 @@ def make(args, wait=False):
     meta.update(case=case.record(), preset=pre.record(), seed=args.seed, medium=args.medium,
                 cloud=args.cloud, cloud_fraction=args.cloud_fraction, extra_t_plus=args.extra_t_plus, damping=args.damping,
                 presettle=args.presettle if args.from_ is None else math.sqrt(args.contacts.young_factor),
-                settle_step=args.settle_step,
+                settle_step=args.settle_step, remake_contacts=args.remake_contacts,
                 status=SETTLED if done else NOT_SETTLED,
                 settle=dict(t_plus=float(h["t_plus"]), steps=O.iter, mean_speed_u_star=float(h["mean"]),
                             quantile_speed_u_star=float(h["quantile"]), max_speed_u_star=float(h["max"]),

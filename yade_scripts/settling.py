@@ -85,11 +85,16 @@ def save(out, history):
 
 
 def load(out):
-    """(history, wall seconds spent) of a saved settling state, loaded into O; ([], 0) if none."""
+    """(history, wall seconds spent) of a saved settling state, loaded into O; ([], 0) if none.
+    With the build's ``remake_contacts`` the collider remakes every contact from the positions,
+    their tangential history lost: a loaded scene's contact loop is up to 1.7 times slower than
+    one whose contacts the collider made (bench/reload.py)."""
     folder = os.path.join(out, SETTLING)
     if not os.path.exists(os.path.join(folder, "history.npz")):
         return [], 0.0
     O.load(os.path.join(folder, "state.yade.gz"))
+    if "settle_remake_contacts" in O.tags.keys() and O.tags["settle_remake_contacts"] == "1":
+        O.interactions.clear()
     data = np.load(os.path.join(folder, "history.npz"))
     keys = list(data.keys())
     return [{k: data[k][i] for k in keys} for i in range(len(data["mean"]))], float(O.tags["settle_wall_s"])

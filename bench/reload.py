@@ -1,0 +1,68 @@
+"""Benchmark: a scene's contact loop just loaded from its file, and with its contacts remade.
+
+    /usr/bin/python3 bench/reload.py SCENE.yade.gz [SCENE ...] [--steps 150]
+
+For each saved scene (a bed, or a settling checkpoint), in a fresh one-thread process: load
+it, step 10 times (past the collider's first full sort), then time ``--steps`` steps with
+YADE's engine timers; then clear every interaction, so that the collider remakes them from
+the positions in its own sweep order (their contact history lost), step 10 times and time
+the same number of steps again. Prints the milliseconds a step, the InteractionLoop's share
+and its cost per interaction, loaded and remade, side by side in one process. Session 8 found
+that a loaded scene's InteractionLoop costs up to 1.7 times a remade one's (docs/benchmarks.md).
+"""
+import argparse
+import os
+import subprocess
+import sys
+import time
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+WARM = 10
+
+
+def timed(steps):
+    """(ms a step, InteractionLoop ms a step, interactions) over ``steps`` steps after WARM."""
+    from yade import O
+    for _ in range(WARM):
+        O.step()
+    O.timingEnabled = True
+    for e in O.engines:
+        e.execTime = 0
+    start = time.time()
+    for _ in range(steps):
+        O.step()
+    wall = (time.time() - start) / steps * 1e3
+    loop = next(e for e in O.engines if e.__class__.__name__ == "InteractionLoop")
+    return wall, loop.execTime / 1e6 / steps, len(O.interactions)
+
+
+def measure(scene_file, steps):
+    sys.path.insert(0, REPO)
+    from yade_scripts import scene  # noqa: F401  (boots YADE)
+    from yade import O
+    O.load(scene_file)
+    rows = [("loaded",) + timed(steps)]
+    O.interactions.clear()
+    rows.append(("remade",) + timed(steps))
+    print(f"{scene_file}: {len(O.bodies)} bodies")
+    for name, wall, loop, n in rows:
+        print(f"  {name}: {wall:8.2f} ms a step, InteractionLoop {loop:8.2f} ms ({n} interactions, "
+              f"{loop / n * 1e6:.0f} ns each)", flush=True)
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("scenes", nargs="+")
+    p.add_argument("--steps", type=int, default=150)
+    p.add_argument("--one", action="store_true", help=argparse.SUPPRESS)    # the child process
+    a = p.parse_args(argv)
+    if a.one:
+        measure(a.scenes[0], a.steps)
+        return 0
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    return max(subprocess.call([sys.executable, __file__, s, "--steps", str(a.steps), "--one"], env=env)
+               for s in a.scenes)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
