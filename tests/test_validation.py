@@ -148,7 +148,7 @@ def test_bed_of_other_contacts(results_root, tmp_path):
     out = run("x 5 3.6 'smoke' 1 1.5 0.5 10 0.3 158", results_root, tmp_path, columns)
     assert out.returncode != 0 and "has the contacts Contacts(young_factor=1.0, friction=0.5" in out.stderr
     out = run("x 5 3.6 'smoke' 1 1.5 0.5 10 0.7 158", results_root, tmp_path, columns)
-    assert out.returncode != 0 and "--young-factor 10 --friction 0.7 --restitution 0.65 --from" in out.stderr
+    assert out.returncode != 0 and "--young-factor 10 --friction 0.7 --restitution 0.65 --law hertz --twist 0 --from" in out.stderr
     out = run("x 5 3.6 'smoke' 1 1.5 0.5 1 0.5 300", results_root, tmp_path, columns)     # the limit is in time:
     assert out.returncode != 0 and "(allowed: 1 to 235," in out.stderr                      # sqrt(10) more steps
     out = run("x 5 3.6 'smoke' 1 1.5 0.5 10 0.3 300", results_root, tmp_path, columns)    # on the 10x stiffer bed

@@ -29,7 +29,7 @@ def check_bed(folder, case, contacts=Contacts()):
     bed = results.read_json(record) if os.path.exists(record) else None
     own = "" if case.u_star == units.case(case.case, case.convention).u_star else f" --u-star {case.u_star!r}"
     if contacts != Contacts():
-        own += " " + " ".join(params.contact_options(contacts)) + " --from ITS_DEFAULT_CONTACT_BED"
+        own += " " + " ".join(params.contact_options(contacts, "{:g}".format)) + " --from ITS_DEFAULT_CONTACT_BED"
     if bed is not None and bed.get("status", "settled") != "settled":
         raise SystemExit(f"bed: {folder} is not settled ({bed['settle']['why_not']}); continue "
                          f"it with yade_scripts/build_bed.py --case {case.case}{own} --out {folder} --max-t-plus LARGER")

@@ -116,6 +116,8 @@ def check(row):
 CONTACT_FIELDS = ("young_factor", "friction", "restitution", "law", "twist")
 
 
-def contact_options(contacts):
-    """yade_scripts/build_bed.py's options naming ``contacts``."""
-    return [x for name in CONTACT_FIELDS for x in ("--" + name.replace("_", "-"), str(getattr(contacts, name)))]
+def contact_options(contacts, number=repr):
+    """yade_scripts/build_bed.py's options naming ``contacts``, numbers written by ``number``
+    (repr: exact; "{:g}".format: for a person to read)."""
+    return [x for name in CONTACT_FIELDS for value in [getattr(contacts, name)]
+            for x in ("--" + name.replace("_", "-"), value if isinstance(value, str) else number(value))]
