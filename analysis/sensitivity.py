@@ -46,8 +46,7 @@ def rows(table, root, bases=None):
             continue
         s, b = figures.steady_of(run), figures.steady_of(base)
         out.append(dict(variant=name, base_variant=bases.get(name, BASE), p_plus=p, value=s.value, stderr=s.stderr,
-                        base=b.value,
-                        base_stderr=b.stderr, ratio=s.value / b.value if b.value > 0 else float("nan"),
+                        base=b.value, base_stderr=b.stderr, ratio=s.value / b.value if b.value > 0 else float("nan"),
                         resolved=s.resolved and b.resolved, wall_s=run.meta["wall_time_s"]))
     return out, missing
 
