@@ -66,7 +66,7 @@ def test_runs_requeued_or_warned_while_running_end_as_a_run_never_stopped(slurm,
     assert slurm.run(["scontrol", "requeue", tasks["requeued"]]).returncode == 0        # killed, put back
     wait_for_checkpoint(root, "warned")
     assert slurm.run(["scancel", "--signal=USR1", "--batch", tasks["warned"]]).returncode == 0   # the time-limit warning
-    deadline = time.time() + 120
+    deadline = time.time() + 300             # 120 s ran out once in a full suite (session 8): a wait, not a timing
     while time.time() < deadline and any(results.read_json(os.path.join(run_folder(root, "smoke", n), "meta.json"))
                                          .get("status") != "complete" for n in tasks):
         for task in tasks.values():           # a requeued job waits for its BeginTime (~2 min): start it now
