@@ -116,7 +116,7 @@ def parse(argv):
         if not params.SPEC[name].ok(getattr(a, name)):
             p.exit(2, f"error: {name.replace('_', '-')}: {getattr(a, name)} not allowed ({params.SPEC[name].allowed})\n")
     try:
-        a.contacts = Contacts(*(getattr(a, name) for name in params.CONTACT_FIELDS))
+        a.contacts = Contacts.of(vars(a))
     except ValueError as e:
         p.exit(2, f"error: {e}\n")
     if a.from_ is not None and a.contacts == Contacts():

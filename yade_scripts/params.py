@@ -5,7 +5,7 @@ first, so a bad value stops the run with one line naming the field and what is a
 before anything in results/ is touched. Pure Python: run_all.sh checks whole tables with it.
 """
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 from engines import brinkman, concentration, forces, measures, profile, units
 from engines.contacts import Contacts, LAWS
@@ -113,7 +113,7 @@ def check(row):
     return values
 
 
-CONTACT_FIELDS = ("young_factor", "friction", "restitution", "law", "twist")
+CONTACT_FIELDS = tuple(f.name for f in fields(Contacts))     # each has its SPEC entry above
 
 
 def contact_options(contacts, number=repr):
