@@ -1,6 +1,7 @@
 """Does how a bed settled change its runs? (issue 17) The quick beds settled 20 t+ longer once
-at rest (preset quicklong) and pre-settled soft, the large beds' method (preset quicksoft),
-against the quick preset's beds as the rest criterion accepts them, seed by seed.
+at rest (preset quicklong), pre-settled soft (preset quicksoft), and built as the largest beds
+are, soft on a longer step with their contacts remade at every settling checkpoint (preset
+quickremade), against the quick preset's beds as the rest criterion accepts them, seed by seed.
 
     /usr/bin/python3 -m analysis.bed_methods [--results reference] [--out DIR]
 

@@ -3,7 +3,8 @@
     /usr/bin/python3 -m analysis.beds BED_FOLDER [BED_FOLDER ...] [--out FILE.md]
 
 Per bed: spheres, cloud method and fraction, how it settled (real contacts throughout, or soft
-first, K of --presettle, and the settling step's factor of --settle-step), threads, the
+first, K of --presettle, the settling step's factor of --settle-step, and whether its contacts were
+remade at every settling checkpoint), threads, the
 settling time in t+ and wall seconds (and per t+), when the landed criterion (mean and
 largest speed) would first have held, the bulk concentration (mean slice concentration
 between 1 d above the floor and 2 d below the surface), the surface statistics (highest sphere top and the mean-top surface
@@ -21,9 +22,10 @@ LANDED = (1e-3, 2e-2)      # sessions 1-2: mean speed and largest speed bounds, 
 
 
 def method(bed):
-    """How a bed settled, in a few words: its --presettle K and --settle-step F."""
+    """How a bed settled, in a few words: its --presettle K, --settle-step F and --remake-contacts."""
     soft, step = bed.get("presettle", 1), bed.get("settle_step", 1)
-    return (f"soft K = {soft:g}" if soft > 1 else "real") + (f", step x {step:g}" if step > 1 else "")
+    return ((f"soft K = {soft:g}" if soft > 1 else "real") + (f", step x {step:g}" if step > 1 else "")
+            + (", contacts remade" if bed.get("remake_contacts") else ""))
 
 
 def row(folder):

@@ -32,6 +32,7 @@ class Preset:
     extra_settle_t_plus: float = 0.0  # beds settle this much longer once at rest (build_bed.py --extra-t-plus)
     presettle: int = 1                # beds settle first with grains K^2 softer on a K times longer step (--presettle)
     settle_step: float = 1.0          # beds settle on a step at least this many times the runs' (--settle-step)
+    remake_contacts: bool = False     # beds remake their contacts after each settling checkpoint (--remake-contacts)
     keep_scenes: bool = True          # reference/ keeps its beds' scenes under 1 MB (analysis/archive.py)
 
     def metres(self, case):
@@ -66,6 +67,10 @@ PRESETS = {p.name: p for p in (
     Preset("quicklong", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", extra_settle_t_plus=20.0, keep_scenes=False),
     # the quick beds pre-settled soft (the large beds' method): does it give other runs? (issue 17)
     Preset("quicksoft", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", presettle=SOFT, keep_scenes=False),
+    # ... and built as the largest beds are: soft, on a longer step, their contacts remade at every
+    # settling checkpoint (issue 17: a reloaded scene's contact loop is up to 1.7 times slower)
+    Preset("quickremade", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", presettle=SOFT, settle_step=LONG_STEP,
+           remake_contacts=True, keep_scenes=False),
     # larger cells at the quick depth (issues 12 and 17): 4, 16 and 64 times the quick cell's area;
     # the beds past 1 600 spheres pre-settle soft, and from 6 400 on a longer step (docs/benchmarks.md;
     # cell40's seed-1 bed was built on two threads at the runs' step, before session 7)

@@ -58,6 +58,35 @@ def test_remade_contacts_keep_a_resumed_build_the_build_in_one_go(one_go, tmp_pa
     assert record(one)["settle"]["history"] != record(one_go)["settle"]["history"]     # the contacts were remade
 
 
+REMADE_PROBE = """
+import sys, numpy as np
+sys.path.insert(0, '.')
+from yade_scripts import scene
+from yade import O
+def moved(prepare):
+    O.load(sys.argv[1]); shear = {(i.id1, i.id2): tuple(i.phys.shearForce) for i in O.interactions if i.isReal}
+    dropped = [k for k in prepare() or () if any(O.bodies[j].dynamic for j in k)]
+    kept = sum(tuple(i.phys.shearForce) == shear.get((i.id1, i.id2)) for i in O.interactions if i.isReal)
+    scene.advance(30)
+    return np.array([list(b.state.pos) + list(b.state.vel) for b in O.bodies]), kept, len(shear), dropped
+a, _, n, _ = moved(lambda: 0)
+b, kept, _, dropped = moved(scene.remake_contacts)
+c, _, _, _ = moved(lambda: O.interactions.clear())   # the container of the scene loaded in moved()
+v = np.abs(a[:, 3:]).max()
+print(n, kept, len(dropped), np.abs(a - b)[:, 3:].max() / v, np.abs(a - c)[:, 3:].max() / v)
+"""
+
+
+def test_contacts_remade_with_their_state_move_the_bed_as_the_loaded_ones(one_go):
+    """scene.remake_contacts: every contact of a free sphere remade with its state (its shear force
+    the same), and 30 steps later the same velocities to round-off; remade without it (cleared), not."""
+    done = subprocess.run([PYTHON, "-c", REMADE_PROBE, str(one_go / "bed.yade.gz")], cwd=REPO, capture_output=True,
+                          text=True, timeout=300, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    n, kept, dropped, same, cleared = done.stdout.split()[-5:]
+    assert int(kept) >= 0.95 * int(n) and int(dropped) == 0      # only fixed lid spheres that touch are left out
+    assert float(same) < 1e-9 and float(cleared) > 1e-4, (same, cleared)
+
+
 def test_the_column_tops_give_the_recorded_surfaces(one_go):
     tops = results.read_csv(str(one_go / "surface.csv"))["top_m"]
     surface = results.read_json(str(one_go / "bed.json"))["surface_m"]
@@ -115,14 +144,21 @@ def test_a_derived_bed_needs_other_contacts_and_its_own_base(one_go, tmp_path):
     assert not (tmp_path / "y" / "bed.json").exists()
 
 
-def test_a_preset_chooses_its_pre_settling_and_bad_input_is_refused(tmp_path):
-    soft = subprocess.run([PYTHON, "yade_scripts/build_bed.py", "--preset", "quicksoft", "--case", "5", "--seed", "1",
-                           "--max-t-plus", "0.5", "--out", str(tmp_path / "soft")], cwd=REPO, capture_output=True,
+def quick_start(out, preset, *extra):
+    """The first 0.5 t+ of a quick-cell bed of ``preset``: its record, stopped "not settled"."""
+    done = subprocess.run([PYTHON, "yade_scripts/build_bed.py", "--preset", preset, "--case", "5", "--seed", "1",
+                           "--max-t-plus", "0.5", "--out", str(out), *extra], cwd=REPO, capture_output=True,
                           text=True, timeout=600, env=dict(os.environ, OMP_NUM_THREADS="1"))
-    assert soft.returncode != 0 and "not settled" in soft.stderr
-    bed = results.read_json(os.path.join(tmp_path, "soft", "bed.json"))
+    assert done.returncode != 0 and "not settled" in done.stderr
+    return results.read_json(os.path.join(out, "bed.json"))
+
+
+def test_a_preset_chooses_its_pre_settling_and_bad_input_is_refused(tmp_path):
+    bed = quick_start(tmp_path / "soft", "quickremade")
     assert bed["status"] == "not settled" and bed["presettle"] == 10 and bed["soft_until_t_plus"] is None
     assert bed["settle"]["steps"] == round(0.5 / bed["dt_plus"] / 10)       # a 10 times longer step
+    assert bed["settle_step"] == 3.0 and bed["remake_contacts"] is True
+    assert quick_start(tmp_path / "kept", "quickremade", "--no-remake-contacts")["remake_contacts"] is False
     for extra, message in ((["--preset", "huge"], "error: preset: 'huge' not allowed (smoke, quick"),
                            (["--presettle", "0"], "error: presettle: 0 not allowed (1 to 20)"),
                            (["--settle-step", "5"], "error: settle-step: 5.0 not allowed (1 to 4)")):

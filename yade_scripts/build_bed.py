@@ -85,9 +85,10 @@ def parse(argv):
     p.add_argument("--settle-step", type=float, default=None,
                    help="settle on a step at least this many times the runs' (1-4; default: the preset's); the saved bed "
                         "has the runs' step")
-    p.add_argument("--remake-contacts", action="store_true",
-                   help="after each settling checkpoint's reload, remake every contact from the positions (tangential "
-                        "history lost; a reloaded scene's contact loop is up to 1.7 times slower, bench/reload.py)")
+    p.add_argument("--remake-contacts", action=argparse.BooleanOptionalAction, default=None,
+                   help="after each settling checkpoint's reload, remake every contact in the collider's order with its "
+                        "state (the same physics; the contact loop up to 1.6 times faster, bench/reload.py; Hertz law "
+                        "only; default: the preset's)")
     p.add_argument("--damping", type=float, default=0.0,
                    help="numerical damping in fluid until first at rest, then off until at rest again (0-0.9)")
     p.add_argument("--cloud", choices=CLOUDS, default=CLOUDS[0], help="how the initial cloud is drawn")
@@ -112,6 +113,7 @@ def parse(argv):
         p.exit(2, f"error: preset: {a.preset!r} not allowed ({', '.join(PRESETS)})\n")
     a.presettle = preset(a.preset).presettle if a.presettle is None else a.presettle
     a.settle_step = preset(a.preset).settle_step if a.settle_step is None else a.settle_step
+    a.remake_contacts = preset(a.preset).remake_contacts if a.remake_contacts is None else a.remake_contacts
     for name in ("u_star",) + params.CONTACT_FIELDS:
         if not params.SPEC[name].ok(getattr(a, name)):
             p.exit(2, f"error: {name.replace('_', '-')}: {getattr(a, name)} not allowed ({params.SPEC[name].allowed})\n")
@@ -119,6 +121,9 @@ def parse(argv):
         a.contacts = Contacts.of(vars(a))
     except ValueError as e:
         p.exit(2, f"error: {e}\n")
+    if a.remake_contacts and a.contacts.law != "hertz":
+        p.exit(2, "error: remake-contacts: only with law hertz (the linear law's contact history cannot be set "
+                  "from Python); pass --no-remake-contacts\n")
     if a.from_ is not None and a.contacts == Contacts():
         p.exit(2, "error: from: a bed derived from another needs other contacts (--young-factor, --friction, "
                   "--restitution, --law or --twist)\n")
@@ -292,7 +297,7 @@ def make(args, wait=False):
         tmp = os.path.join(args.out, ".tmp-bed.yade.gz")
         O.save(tmp)
         os.replace(tmp, os.path.join(args.out, "bed.yade.gz"))
-    else:
+    elif not settling.holds(args.out, history):   # a checkpoint just saved is what a resumed build must load
         O.tags["settle_wall_s"] = repr(wall)
         settling.save(args.out, history)
     results.write_json(bed_json, meta)

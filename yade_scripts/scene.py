@@ -82,6 +82,62 @@ def engines(hydro_runner, damping=0.0, gravity=units.GRAVITY, contacts=Contacts(
     ) if e is not None]
 
 
+FROZEN_STEP = ("ForceResetter", "InsertionSortCollider", "InteractionLoop")   # the engines alive in it
+
+
+def remake_contacts():
+    """Remake every contact in the collider's sweep order and give each its state back (geometry and
+    physics, every attribute Python can set; the read-only ones are the functors' outputs, computed
+    again at the next step). The physics is unchanged: the next steps give the same forces, summed in
+    another order. Why: the contact loop walks the contacts' objects in the container's order, and
+    in a scene loaded from its file or settled for long they lie scattered in memory; remade in sweep
+    order they lie in order, and the loop costs up to 1.6 times less (bench/reload.py).
+
+    The collider and the contact functors make the contacts in one frozen step: only they run, no
+    sphere moves, the fluid is not refreshed, and periodic engines keep their schedule in moving
+    steps; the clock advances by O.dt. A contact the collider does not make again is one whose
+    spheres no longer overlap (a loaded scene erases it at its next step; or two fixed lid spheres
+    that touch exactly, with no force). Returns the (id1, id2) of such contacts.
+
+    The Hertz law's contacts only: the linear law's geometry (ScGeom6D) keeps part of its history
+    (the initial orientations) where Python cannot set it. A scene saved right after its remake
+    (no step since) is not remade again, so that a resumed build repeats the build in one go."""
+    if O.tags["contacts_remade_at_iter"] == str(O.iter) if "contacts_remade_at_iter" in O.tags.keys() else False:
+        return []
+    saved = {(i.id1, i.id2): (i.geom.dict(), i.phys.dict()) for i in O.interactions if i.isReal}
+    if any(type(i.geom).__name__ != "ScGeom" for i in O.interactions if i.isReal):
+        raise ValueError("remake_contacts: only the Hertz law's contacts (ScGeom) can be remade with their state")
+    O.interactions.clear()
+    dead = [e.dead for e in O.engines]
+    for e in O.engines:
+        e.dead = type(e).__name__ not in FROZEN_STEP
+    O.step()
+    O.forces.f(0, sync=True)           # the frozen step's forces summed, so that the next reset clears them
+    for e, was in zip(O.engines, dead):
+        e.dead = was
+        if hasattr(e, "iterLast"):
+            e.iterLast += 1
+    for i in O.interactions:
+        state = saved.pop((i.id1, i.id2), None)
+        if state is not None:
+            for obj, values in zip((i.geom, i.phys), state):
+                for name in _settable(obj, values):
+                    setattr(obj, name, values[name])
+    O.tags["contacts_remade_at_iter"] = str(O.iter)
+    return sorted(saved)
+
+
+_SETTABLE = {}
+
+
+def _settable(obj, values):
+    """The attributes of ``obj``'s class that Python can set."""
+    cls = type(obj)
+    if cls not in _SETTABLE:
+        _SETTABLE[cls] = tuple(k for k in values if getattr(cls, k).fset is not None)
+    return _SETTABLE[cls]
+
+
 def advance(steps):
     """Run ``steps`` DEM steps in this thread; bit for bit what O.run(steps, True) does.
 

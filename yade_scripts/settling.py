@@ -84,17 +84,25 @@ def save(out, history):
     os.rename(tmp, final)
 
 
+def holds(out, history):
+    """Whether out/settling/ holds the state at the end of ``history`` (a checkpoint saved at its
+    last check): a build stopped there leaves it as it is, so that its resumed build loads what
+    the build in one go loaded, and goes on from there as it did (the contacts remade, the next
+    stiffening stage applied once)."""
+    path = os.path.join(out, SETTLING, "history.npz")
+    return os.path.exists(path) and len(np.load(path)["mean"]) == len(history)
+
+
 def load(out):
     """(history, wall seconds spent) of a saved settling state, loaded into O; ([], 0) if none.
-    With the build's ``remake_contacts`` the collider remakes every contact from the positions,
-    their tangential history lost: a loaded scene's contact loop is up to 1.7 times slower than
-    one whose contacts the collider made (bench/reload.py)."""
+    With the build's ``remake_contacts`` every contact is remade in the collider's order with its
+    state (scene.remake_contacts: the same physics, a contact loop up to 1.6 times faster)."""
     folder = os.path.join(out, SETTLING)
     if not os.path.exists(os.path.join(folder, "history.npz")):
         return [], 0.0
     O.load(os.path.join(folder, "state.yade.gz"))
     if "settle_remake_contacts" in O.tags.keys() and O.tags["settle_remake_contacts"] == "1":
-        O.interactions.clear()
+        scene.remake_contacts()
     data = np.load(os.path.join(folder, "history.npz"))
     keys = list(data.keys())
     return [{k: data[k][i] for k in keys} for i in range(len(data["mean"]))], float(O.tags["settle_wall_s"])

@@ -96,14 +96,16 @@ def collapse_text():
 
 
 SETTLING_P_PLUS = (1.4, 3.6)
-SETTLING_PRESETS = ("quicklong", "quicksoft")
+SETTLING_PRESETS = ("quicklong", "quicksoft", "quickremade")
 
 
 def settling_text():
     """The quick runs at P+ = 1.4 and 3.6 on the quick beds of seeds 1-3 settled otherwise, beside
     the quick preset's own runs on the beds as the rest criterion accepts them: settled 20 t+
-    longer (preset quicklong), and pre-settled soft, the large beds' method (preset quicksoft)."""
-    return table("settling", "quick runs on the quick beds settled 20 t+ longer once at rest, and pre-settled soft",
+    longer (preset quicklong), pre-settled soft (preset quicksoft), and built as the largest beds are:
+    soft, on a longer step, their contacts remade at every settling checkpoint (preset quickremade)."""
+    return table("settling", "quick runs on the quick beds settled 20 t+ longer once at rest, pre-settled soft, "
+                             "and built as the largest beds are",
                  [f"{name}_" + run_line(5, p, name, seed) for name in SETTLING_PRESETS for seed in (1,) + ENSEMBLE_SEEDS
                   for p in SETTLING_P_PLUS])
 
