@@ -52,7 +52,7 @@ PRESETS = {p.name: p for p in (
     Preset("study", "d", 12.0, 8.0, 8.0, 60.0, "study.table"),
     # the paper's domain: 5 t+ of 136 000 spheres on 8 threads take ~22 min (docs/benchmarks.md)
     Preset("paper", "wall", 400.0, 100.0, 32.0, 100.0, "paper.table", slurm_time="12:00:00", slurm_threads=8,
-           slurm_signal_lead_s=1800, slurm_mem="16G", presettle=SOFT, settle_step=LONG_STEP),
+           slurm_signal_lead_s=1800, slurm_mem="16G", presettle=SOFT, settle_step=LONG_STEP, remake_contacts=True),
     # the sensitivity study (issue 7): the quick cell (its own folder, the same bed for the same seed),
     # twice as long and wide, or with a bed twice as deep
     Preset("sens", "d", 10.0, 6.0, 6.0, 30.0, "sensitivity.table"),
@@ -73,11 +73,13 @@ PRESETS = {p.name: p for p in (
            remake_contacts=True, keep_scenes=False),
     # larger cells at the quick depth (issues 12 and 17): 4, 16 and 64 times the quick cell's area;
     # the beds past 1 600 spheres pre-settle soft, and from 6 400 on a longer step (docs/benchmarks.md;
-    # cell40's seed-1 bed was built on two threads at the runs' step, before session 7)
+    # cell40's seed-1 bed was built on two threads at the runs' step, before session 7); cell40 keeps
+    # its contacts as loaded, so that its committed beds rebuild bit for bit
     Preset("cell20", "d", 20.0, 12.0, 6.0, 30.0, "convergence.table"),
     Preset("cell20soft", "d", 20.0, 12.0, 6.0, 30.0, "convergence.table", presettle=SOFT),   # the soft ladder's rung
     Preset("cell40", "d", 40.0, 24.0, 6.0, 30.0, "convergence.table", presettle=SOFT, settle_step=LONG_STEP),
-    Preset("cell80", "d", 80.0, 48.0, 6.0, 30.0, "convergence.table", presettle=SOFT, settle_step=LONG_STEP),
+    Preset("cell80", "d", 80.0, 48.0, 6.0, 30.0, "convergence.table", presettle=SOFT, settle_step=LONG_STEP,
+           remake_contacts=True),   # the beds of 25 600 spheres and more remake their contacts (session 9)
     # deeper beds on the 20 x 12 d cell (issue 12): 12 d, and the paper's 32 wall units for Case 5 (14.5 d)
     Preset("depth12", "d", 20.0, 12.0, 12.0, 30.0, "convergence.table", presettle=SOFT),
     Preset("depth32", "d", 20.0, 12.0, 14.5, 30.0, "convergence.table", presettle=SOFT),

@@ -2,13 +2,16 @@
 
     /usr/bin/python3 bench/reload.py SCENE.yade.gz [SCENE ...] [--steps 150]
 
-For each saved scene (a bed, or a settling checkpoint), in a fresh one-thread process: load
-it, step 10 times (past the collider's first full sort), then time ``--steps`` steps with
-YADE's engine timers; then clear every interaction, so that the collider remakes them from
-the positions in its own sweep order (their contact history lost), step 10 times and time
-the same number of steps again. Prints the milliseconds a step, the InteractionLoop's share
-and its cost per interaction, loaded and remade, side by side in one process. Session 8 found
-that a loaded scene's InteractionLoop costs up to 1.7 times a remade one's (docs/benchmarks.md).
+For each saved scene (a bed, or a settling checkpoint), in a fresh one-thread process, three
+times in turn: load it, step 10 times (past the collider's first full sort), then time
+``--steps`` steps with YADE's engine timers; load it again and remake every contact with its
+state (scene.remake_contacts), and time the same steps; load it again and clear every
+interaction, so that the collider remakes them in its own sweep order with their history lost,
+and time them. Prints the milliseconds a step and the InteractionLoop's cost per interaction,
+side by side in one process. Session 8 found that a loaded scene's InteractionLoop costs up to
+1.7 times a remade one's; session 9, that contacts remade with their state cost what cleared
+ones do (and, from whole builds, that a scene never reloaded costs what a reloaded one does:
+the contacts' order in memory, not the loading, is what costs; docs/benchmarks.md).
 """
 import argparse
 import os
@@ -36,18 +39,28 @@ def timed(steps):
     return wall, loop.execTime / 1e6 / steps, len(O.interactions)
 
 
+ROUNDS = 3
+
+
 def measure(scene_file, steps):
     sys.path.insert(0, REPO)
-    from yade_scripts import scene  # noqa: F401  (boots YADE)
+    from yade_scripts import scene  # boots YADE
     from yade import O
-    O.load(scene_file)
-    rows = [("loaded",) + timed(steps)]
-    O.interactions.clear()
-    rows.append(("remade",) + timed(steps))
+    ways = (("loaded", lambda: None), ("remade with their state", scene.remake_contacts),
+            ("remade, history lost", lambda: O.interactions.clear()))
+    rows = []
+    for _ in range(ROUNDS):
+        for name, prepare in ways:
+            O.load(scene_file)
+            prepare()
+            rows.append((name,) + timed(steps))
     print(f"{scene_file}: {len(O.bodies)} bodies")
     for name, wall, loop, n in rows:
         print(f"  {name}: {wall:8.2f} ms a step, InteractionLoop {loop:8.2f} ms ({n} interactions, "
               f"{loop / n * 1e6:.0f} ns each)", flush=True)
+    for name, _ in ways:
+        ns = sorted(loop / n * 1e6 for w, _, loop, n in rows if w == name)
+        print(f"  median of {ROUNDS}, {name}: {ns[len(ns) // 2]:.0f} ns an interaction")
 
 
 def main(argv):
