@@ -58,6 +58,21 @@ def test_remade_contacts_keep_a_resumed_build_the_build_in_one_go(one_go, tmp_pa
     assert record(one)["settle"]["history"] != record(one_go)["settle"]["history"]     # the contacts were remade
 
 
+def test_a_build_stopped_while_stiffening_goes_on_to_the_same_bed(tmp_path):
+    """Stopped at a checkpoint in the middle of the stiffening stages, a soft-started build leaves
+    that checkpoint for its resumed build, which applies the next stage once, as the build in one
+    go did (it saved its state again after applying it, and the resumed build applied it twice)."""
+    soft = ("--presettle", "5", "--checkpoint-t-plus", "0.5")
+    done = build(tmp_path / "one", *soft)
+    assert done.returncode == 0, done.stderr[-2000:]
+    stiffened = record(tmp_path / "one")["soft_until_t_plus"]
+    stop = round(2 * (stiffened - 2.0)) / 2                 # four stages of eight before the real contacts
+    first = build(tmp_path / "parts", *soft, "--max-t-plus", f"{stop:g}")
+    assert first.returncode != 0 and "stiffening" in record(tmp_path / "parts")["settle"]["why_not"]
+    assert build(tmp_path / "parts", *soft).returncode == 0
+    assert record(tmp_path / "parts") == record(tmp_path / "one")
+
+
 REMADE_PROBE = """
 import sys, numpy as np
 sys.path.insert(0, '.')

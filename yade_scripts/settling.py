@@ -108,6 +108,17 @@ def load(out):
     return [{k: data[k][i] for k in keys} for i in range(len(data["mean"]))], float(O.tags["settle_wall_s"])
 
 
+def first_at_rest(history, crit, soft):
+    """When the settling of ``history`` (the checks so far, of a build resumed) was first at rest
+    as the build counts it: with the real contacts and undamped, so never in a soft or damped phase."""
+    start = max(int(O.tags["settle_undamped_from"]), int(O.tags["settle_real_from"]))
+    if soft > 1 and int(O.tags["settle_real_from"]) < 0:
+        return None
+    start = max(0, start)
+    return next((h["t_plus"] for k, h in enumerate(history) if k >= start and rest.at_rest(history[start:k + 1], crit)[0]),
+                None)
+
+
 def settle(case, meta, args, history, spent):
     """Check every check_t_plus until at rest or max-t-plus; checkpoint on the way.
     Returns (at rest, why not, wall seconds spent including earlier segments)."""
@@ -115,7 +126,7 @@ def settle(case, meta, args, history, spent):
     per_checkpoint = max(1, int(round(args.checkpoint_t_plus / crit.check_t_plus)))
     start = time.time()
     soft = float(O.tags["settle_soft"]) if "settle_soft" in O.tags.keys() else args.presettle
-    first_rest = next((h["t_plus"] for k, h in enumerate(history) if rest.at_rest(history[:k + 1], crit)[0]), None)
+    first_rest = first_at_rest(history, crit, soft)
     while True:
         t_plus = O.time / case.time
         undamped = max(int(O.tags["settle_undamped_from"]), int(O.tags["settle_real_from"]))
