@@ -100,13 +100,12 @@ def remake_contacts():
     that touch exactly, with no force). Returns the (id1, id2) of such contacts.
 
     The Hertz law's contacts only: the linear law's geometry (ScGeom6D) keeps part of its history
-    (the initial orientations) where Python cannot set it. A scene saved right after its remake
-    (no step since) is not remade again, so that a resumed build repeats the build in one go."""
-    if O.tags["contacts_remade_at_iter"] == str(O.iter) if "contacts_remade_at_iter" in O.tags.keys() else False:
-        return []
-    saved = {(i.id1, i.id2): (i.geom.dict(), i.phys.dict()) for i in O.interactions if i.isReal}
-    if any(type(i.geom).__name__ != "ScGeom" for i in O.interactions if i.isReal):
+    (the initial orientations) where Python cannot set it."""
+    real = [i for i in O.interactions if i.isReal]
+    if any(type(i.geom).__name__ != "ScGeom" for i in real):
         raise ValueError("remake_contacts: only the Hertz law's contacts (ScGeom) can be remade with their state")
+    saved = {(i.id1, i.id2): (i.geom.dict(), i.phys.dict()) for i in real}
+    del real
     O.interactions.clear()
     dead = [e.dead for e in O.engines]
     for e in O.engines:
@@ -123,7 +122,6 @@ def remake_contacts():
             for obj, values in zip((i.geom, i.phys), state):
                 for name in _settable(obj, values):
                     setattr(obj, name, values[name])
-    O.tags["contacts_remade_at_iter"] = str(O.iter)
     return sorted(saved)
 
 
