@@ -68,7 +68,7 @@ PRESETS = {p.name: p for p in (
     # the quick beds pre-settled soft (the large beds' method): does it give other runs? (issue 17)
     Preset("quicksoft", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", presettle=SOFT, keep_scenes=False),
     # ... and built as the largest beds are: soft, on a longer step, their contacts remade at every
-    # settling checkpoint (issue 17: a reloaded scene's contact loop is up to 1.7 times slower)
+    # settling checkpoint (issue 17: contacts scattered in memory cost the contact loop up to 1.7 times)
     Preset("quickremade", "d", 10.0, 6.0, 6.0, 30.0, "settling.table", presettle=SOFT, settle_step=LONG_STEP,
            remake_contacts=True, keep_scenes=False),
     # larger cells at the quick depth (issues 12 and 17): 4, 16 and 64 times the quick cell's area;

@@ -111,10 +111,9 @@ def load(out):
 def first_at_rest(history, crit, soft):
     """When the settling of ``history`` (the checks so far, of a build resumed) was first at rest
     as the build counts it: with the real contacts and undamped, so never in a soft or damped phase."""
-    start = max(int(O.tags["settle_undamped_from"]), int(O.tags["settle_real_from"]))
     if soft > 1 and int(O.tags["settle_real_from"]) < 0:
         return None
-    start = max(0, start)
+    start = max(0, int(O.tags["settle_undamped_from"]), int(O.tags["settle_real_from"]))
     return next((h["t_plus"] for k, h in enumerate(history) if k >= start and rest.at_rest(history[start:k + 1], crit)[0]),
                 None)
 
