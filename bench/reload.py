@@ -1,8 +1,9 @@
 """Benchmark: a scene's contact loop just loaded from its file, and with its contacts remade.
 
-    /usr/bin/python3 bench/reload.py SCENE.yade.gz [SCENE ...] [--steps 150]
+    /usr/bin/python3 bench/reload.py SCENE.yade.gz [SCENE ...] [--steps 150] [--threads 1]
 
-For each saved scene (a bed, or a settling checkpoint), in a fresh one-thread process, three
+For each saved scene (a bed, or a settling checkpoint), in a fresh process of ``--threads``
+OpenMP threads (one by default), three
 times in turn: load it, step 10 times (past the collider's first full sort), then time
 ``--steps`` steps with YADE's engine timers; load it again and remake every contact with its
 state (scene.remake_contacts), and time the same steps; load it again and clear every
@@ -67,12 +68,15 @@ def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("scenes", nargs="+")
     p.add_argument("--steps", type=int, default=150)
+    p.add_argument("--threads", type=int, default=1, help="OpenMP threads of the measuring process")
     p.add_argument("--one", action="store_true", help=argparse.SUPPRESS)    # the child process
     a = p.parse_args(argv)
+    if a.threads < 1:
+        p.exit(2, f"error: threads: {a.threads} not allowed (>= 1)\n")
     if a.one:
         measure(a.scenes[0], a.steps)
         return 0
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+    env = dict(os.environ, OMP_NUM_THREADS=str(a.threads))
     return max(subprocess.call([sys.executable, __file__, s, "--steps", str(a.steps), "--one"], env=env)
                for s in a.scenes)
 
