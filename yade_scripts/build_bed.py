@@ -111,9 +111,9 @@ def parse(argv):
     a = p.parse_args(argv)
     if a.preset not in PRESETS:
         p.exit(2, f"error: preset: {a.preset!r} not allowed ({', '.join(PRESETS)})\n")
-    a.presettle = preset(a.preset).presettle if a.presettle is None else a.presettle
-    a.settle_step = preset(a.preset).settle_step if a.settle_step is None else a.settle_step
-    a.remake_contacts = preset(a.preset).remake_contacts if a.remake_contacts is None else a.remake_contacts
+    for name in ("presettle", "settle_step", "remake_contacts"):      # not given: the preset's
+        if getattr(a, name) is None:
+            setattr(a, name, getattr(preset(a.preset), name))
     for name in ("u_star",) + params.CONTACT_FIELDS:
         if not params.SPEC[name].ok(getattr(a, name)):
             p.exit(2, f"error: {name.replace('_', '-')}: {getattr(a, name)} not allowed ({params.SPEC[name].allowed})\n")

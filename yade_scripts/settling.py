@@ -108,12 +108,17 @@ def load(out):
     return [{k: data[k][i] for k in keys} for i in range(len(data["mean"]))], float(O.tags["settle_wall_s"])
 
 
+def rest_counts_from():
+    """The first check the rest criterion counts: the settling undamped and with the real contacts."""
+    return max(0, int(O.tags["settle_undamped_from"]), int(O.tags["settle_real_from"]))
+
+
 def first_at_rest(history, crit, soft):
     """When the settling of ``history`` (the checks so far, of a build resumed) was first at rest
     as the build counts it: with the real contacts and undamped, so never in a soft or damped phase."""
     if soft > 1 and int(O.tags["settle_real_from"]) < 0:
         return None
-    start = max(0, int(O.tags["settle_undamped_from"]), int(O.tags["settle_real_from"]))
+    start = rest_counts_from()
     return next((h["t_plus"] for k, h in enumerate(history) if k >= start and rest.at_rest(history[start:k + 1], crit)[0]),
                 None)
 
@@ -128,8 +133,7 @@ def settle(case, meta, args, history, spent):
     first_rest = first_at_rest(history, crit, soft)
     while True:
         t_plus = O.time / case.time
-        undamped = max(int(O.tags["settle_undamped_from"]), int(O.tags["settle_real_from"]))
-        done, why = rest.at_rest(history[max(0, undamped):], crit)
+        done, why = rest.at_rest(history[rest_counts_from():], crit)
         stage = int(O.tags["settle_stage"])
         if soft > 1 and int(O.tags["settle_real_from"]) < 0 and (done or stage > 0):
             stage += 1                                       # soft settling over: stiffen, a stage a check
