@@ -22,10 +22,12 @@ LANDED = (1e-3, 2e-2)      # sessions 1-2: mean speed and largest speed bounds, 
 
 
 def method(bed):
-    """How a bed settled, in a few words: its --presettle K, --settle-step F and --remake-contacts."""
+    """How a bed settled, in a few words: its --presettle K, --settle-step F, --remake-contacts and
+    --reapply-fluid."""
     soft, step = bed.get("presettle", 1), bed.get("settle_step", 1)
     return ((f"soft K = {soft:g}" if soft > 1 else "real") + (f", step x {step:g}" if step > 1 else "")
-            + (", contacts remade" if bed.get("remake_contacts") else ""))
+            + (", contacts remade" if bed.get("remake_contacts") else "")
+            + (", fluid reapplied" if bed.get("reapply_fluid") else ""))
 
 
 def row(folder):

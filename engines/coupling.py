@@ -297,11 +297,15 @@ class Coupling:
                     sweep_impulse=imp.get("sweep", 0.0),
                     residual=(change - supplied) / max(abs(imp["wall"]), 1e-300))
 
-    def refresh(self):
-        force, torque = self.compute(advance=True)
+    def set_forces(self, advance):
+        """Compute the fluid forces now (compute) and set them as permanent forces and torques."""
+        force, torque = self.compute(advance)
         # map() with no Python loop; a list converts to Vector3 ~5x faster than Vector3(x, y, z)
         deque(map(O.forces.setPermF, self.ids, force.tolist()), maxlen=0)
         deque(map(O.forces.setPermT, self.ids, torque.tolist()), maxlen=0)
+
+    def refresh(self):
+        self.set_forces(advance=True)
         factor = self.ramp_factor()
         if self.lid and (factor != self.lid_factor or self.grid is not None):   # constant once the ramp is over
             u_lid = self.fluid_at(self.lid_z)[0][:, 0] if self.grid is None else self.fluid_velocity(self.lid_z)
@@ -348,6 +352,13 @@ def current():
 def refresh():
     """The PyRunner's command: recompute and apply the fluid forces."""
     current().refresh()
+
+
+def reapply():
+    """Set the fluid forces of the scene now in O again, without advancing a coupled fluid: YADE
+    does not save permanent forces, so a scene just loaded has none until the runner's next
+    refresh (up to its whole period)."""
+    current().set_forces(advance=False)
 
 
 def runner(params, iter_period=50, label="hydro"):

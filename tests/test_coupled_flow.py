@@ -39,3 +39,32 @@ def test_coupled_flow_starts_from_the_beds_steady_profile_and_shears_at_u_star_a
     assert np.allclose(shear, CASE.shear_rate, rtol=1e-3)      # tau = rho u*^2: S = u*^2/nu above the bed
     u0_plus, decay_plus = flow.slip(CASE, bed["surface_m"]["max"])
     assert 0.05 < u0_plus < 10 and 0 < decay_plus < 10
+
+
+def permanent_forces(ids):
+    """The permanent forces of the scene now: the forces after a step in which only the ForceResetter
+    runs (in a scene just loaded that has none, O.forces.permF reads past its end and crashes YADE)."""
+    for e in O.engines:
+        e.dead = type(e).__name__ != "ForceResetter"
+    O.step()
+    O.forces.f(0, sync=True)
+    return np.array([list(O.forces.f(i)) for i in ids])
+
+
+def test_a_restored_checkpoint_has_its_fluid_forces_at_once_and_the_fluid_not_advanced(smoke_study, tmp_path):
+    """YADE does not save permanent forces: a scene just loaded would feel no fluid until the
+    runner's next refresh. flow.restore_checkpoint sets them at once (coupling.reapply), from the
+    coupled fluid as it was saved (not stepped again)."""
+    bed, _, _ = coupled_smoke_run(smoke_study.root, 3)
+    runner = next(e for e in O.engines if e.label == "hydro")
+    scene.advance(runner.iterLast + runner.iterPeriod + 1 - O.iter)    # one step past the next refresh
+    ids = coupling.current().ids
+    before = np.array([list(O.forces.permF(i)) for i in ids])
+    recorder = flow.Recorder(CASE, bed["surface_m"]["max"], bed)
+    flow.save_checkpoint(str(tmp_path), 1, recorder)
+    fluid = O.tags[coupling.FLUID_TAG]
+    flow.restore_checkpoint(flow.latest_checkpoint(str(tmp_path)), recorder)
+    after = permanent_forces(ids)
+    assert O.tags[coupling.FLUID_TAG] == fluid
+    assert np.abs(before[:, 0]).max() > 0                      # drag from the flow, not buoyancy alone
+    np.testing.assert_allclose(after, before, rtol=0, atol=1e-3 * np.abs(before).max())   # one step's motion apart

@@ -240,8 +240,10 @@ def save_checkpoint(out, sample, recorder):
 
 
 def restore_checkpoint(path, recorder):
-    """O.load a checkpoint and put the recorder back as it was; returns its sample index."""
+    """O.load a checkpoint, set its fluid forces at once (not saved by YADE: coupling.reapply) and
+    put the recorder back as it was; returns its sample index."""
     O.load(os.path.join(path, "state.yade.gz"))
+    coupling.reapply()
     data = np.load(os.path.join(path, "recorder.npz"))
     recorder.rebind()
     recorder.rows = [tuple(r) for r in data["rows"]]

@@ -93,16 +93,23 @@ def holds(out, history):
     return os.path.exists(path) and len(np.load(path)["mean"]) == len(history)
 
 
+def _tag_on(name):
+    return name in O.tags.keys() and O.tags[name] == "1"
+
+
 def load(out):
     """(history, wall seconds spent) of a saved settling state, loaded into O; ([], 0) if none.
     With the build's ``remake_contacts`` every contact is remade in the collider's order with its
-    state (scene.remake_contacts: the same physics, a contact loop up to 1.6 times faster)."""
+    state (scene.remake_contacts: the same physics, a contact loop up to 1.6 times faster); with its
+    ``reapply_fluid`` the fluid forces are set at once (coupling.reapply), not at the next refresh."""
     folder = os.path.join(out, SETTLING)
     if not os.path.exists(os.path.join(folder, "history.npz")):
         return [], 0.0
     O.load(os.path.join(folder, "state.yade.gz"))
-    if "settle_remake_contacts" in O.tags.keys() and O.tags["settle_remake_contacts"] == "1":
+    if _tag_on("settle_remake_contacts"):
         scene.remake_contacts()
+    if _tag_on("settle_reapply_fluid"):
+        coupling.reapply()
     data = np.load(os.path.join(folder, "history.npz"))
     keys = list(data.keys())
     return [{k: data[k][i] for k in keys} for i in range(len(data["mean"]))], float(O.tags["settle_wall_s"])
