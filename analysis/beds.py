@@ -23,11 +23,11 @@ LANDED = (1e-3, 2e-2)      # sessions 1-2: mean speed and largest speed bounds, 
 
 def method(bed):
     """How a bed settled, in a few words: its --presettle K, --settle-step F, --remake-contacts and
-    --reapply-fluid."""
+    --keep-fluid-forces."""
     soft, step = bed.get("presettle", 1), bed.get("settle_step", 1)
     return ((f"soft K = {soft:g}" if soft > 1 else "real") + (f", step x {step:g}" if step > 1 else "")
             + (", contacts remade" if bed.get("remake_contacts") else "")
-            + (", fluid reapplied" if bed.get("reapply_fluid") else ""))
+            + (", fluid forces kept" if bed.get("keep_fluid_forces") else ""))
 
 
 def row(folder):

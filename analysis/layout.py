@@ -33,8 +33,8 @@ class Preset:
     presettle: int = 1                # beds settle first with grains K^2 softer on a K times longer step (--presettle)
     settle_step: float = 1.0          # beds settle on a step at least this many times the runs' (--settle-step)
     remake_contacts: bool = False     # beds remake their contacts after each settling checkpoint (--remake-contacts)
-    reapply_fluid: bool = False       # beds get their fluid forces back at once after each reload (--reapply-fluid;
-                                      # off where committed beds were built without it, so that they rebuild)
+    keep_fluid_forces: bool = False   # beds keep their fluid forces across each settling reload (--keep-fluid-
+                                      # forces; off where committed beds were built without, so that they rebuild)
     keep_scenes: bool = True          # reference/ keeps its beds' scenes under 1 MB (analysis/archive.py)
 
     def metres(self, case):
@@ -55,7 +55,7 @@ PRESETS = {p.name: p for p in (
     # the paper's domain: 5 t+ of 136 000 spheres on 8 threads take ~22 min (docs/benchmarks.md)
     Preset("paper", "wall", 400.0, 100.0, 32.0, 100.0, "paper.table", slurm_time="12:00:00", slurm_threads=8,
            slurm_signal_lead_s=1800, slurm_mem="16G", presettle=SOFT, settle_step=LONG_STEP, remake_contacts=True,
-           reapply_fluid=True),
+           keep_fluid_forces=True),
     # the sensitivity study (issue 7): the quick cell (its own folder, the same bed for the same seed),
     # twice as long and wide, or with a bed twice as deep
     Preset("sens", "d", 10.0, 6.0, 6.0, 30.0, "sensitivity.table"),
@@ -82,7 +82,7 @@ PRESETS = {p.name: p for p in (
     Preset("cell20soft", "d", 20.0, 12.0, 6.0, 30.0, "convergence.table", presettle=SOFT),   # the soft ladder's rung
     Preset("cell40", "d", 40.0, 24.0, 6.0, 30.0, "convergence.table", presettle=SOFT, settle_step=LONG_STEP),
     Preset("cell80", "d", 80.0, 48.0, 6.0, 30.0, "convergence.table", presettle=SOFT, settle_step=LONG_STEP,
-           remake_contacts=True, reapply_fluid=True),   # the beds of 25 600 spheres and more (sessions 9-10)
+           remake_contacts=True, keep_fluid_forces=True),   # the beds of 25 600 spheres and more (sessions 9-10)
     # deeper beds on the 20 x 12 d cell (issue 12): 12 d, and the paper's 32 wall units for Case 5 (14.5 d)
     Preset("depth12", "d", 20.0, 12.0, 12.0, 30.0, "convergence.table", presettle=SOFT),
     Preset("depth32", "d", 20.0, 12.0, 14.5, 30.0, "convergence.table", presettle=SOFT),

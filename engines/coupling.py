@@ -314,13 +314,18 @@ class Coupling:
             self.lid_factor = factor
 
 
-def vectors(states, attribute):
-    """(N, 3) array of one Vector3 attribute of N states.
+def vectors_of(getter, items):
+    """(N, 3) array of the Vector3 that ``getter`` returns for each of N items.
 
     Unpacked by Vector3.__getinitargs__ inside map(), with no Python-level loop: 0.7 us a
     vector, against 0.9 us for indexing it three times and 8 us for iterating it."""
-    flat = chain.from_iterable(map(Vector3.__getinitargs__, map(attrgetter(attribute), states)))
-    return np.fromiter(flat, float, 3 * len(states)).reshape(-1, 3)
+    flat = chain.from_iterable(map(Vector3.__getinitargs__, map(getter, items)))
+    return np.fromiter(flat, float, 3 * len(items)).reshape(-1, 3)
+
+
+def vectors(states, attribute):
+    """(N, 3) array of one Vector3 attribute of N states."""
+    return vectors_of(attrgetter(attribute), states)
 
 
 def prescribed(params, z):
@@ -354,10 +359,35 @@ def refresh():
     current().refresh()
 
 
+def refreshed():
+    """Whether the scene now in O has a fluid runner that has set its forces at least once."""
+    runner = next((e for e in O.engines if isinstance(e, PyRunner) and e.command == COMMAND), None)
+    return runner is not None and runner.nDone > 0
+
+
+def applied():
+    """(ids, forces, torques) the fluid runner of the scene now last set on the free spheres, or
+    None before its first refresh (or with no runner). YADE does not save permanent forces with a
+    scene: a checkpoint keeps these beside it, and ``restore`` sets them again after O.load."""
+    if not refreshed():
+        return None
+    ids = current().ids
+    return (np.asarray(ids, dtype=int), vectors_of(O.forces.permF, ids), vectors_of(O.forces.permT, ids))
+
+
+def restore(ids, force, torque):
+    """Set again, after O.load, the fluid forces that ``applied`` read before the save: the scene
+    goes on as if it had not been saved (to round-off: a loaded scene sums its contacts in another
+    order)."""
+    ids = np.asarray(ids).tolist()
+    deque(map(O.forces.setPermF, ids, np.asarray(force).tolist()), maxlen=0)
+    deque(map(O.forces.setPermT, ids, np.asarray(torque).tolist()), maxlen=0)
+
+
 def reapply():
-    """Set the fluid forces of the scene now in O again, without advancing a coupled fluid: YADE
-    does not save permanent forces, so a scene just loaded has none until the runner's next
-    refresh (up to its whole period)."""
+    """Set the fluid forces of the scene now in O from its state now, without advancing a coupled
+    fluid: for a scene saved without its fluid forces (a checkpoint written before ``applied``
+    existed), which would feel no fluid until the runner's next refresh (up to its whole period)."""
     current().set_forces(advance=False)
 
 

@@ -47,15 +47,15 @@ def test_a_bed_stopped_not_settled_goes_on_to_the_same_bed(one_go, tmp_path):
 
 
 def test_what_follows_each_reload_keeps_a_resumed_build_the_build_in_one_go(one_go, tmp_path):
-    """--remake-contacts and --reapply-fluid act after each checkpoint's reload, in one go and resumed alike."""
+    """--remake-contacts and --keep-fluid-forces act after each checkpoint's reload, in one go and resumed alike."""
     one, parts, reload = tmp_path / "one", tmp_path / "parts", ("--checkpoint-t-plus", "2", "--remake-contacts",
-                                                                  "--reapply-fluid")
+                                                                  "--keep-fluid-forces")
     done = build(one, *reload)
     assert done.returncode == 0, done.stderr[-2000:]
     first = build(parts, *reload, "--max-t-plus", "4")
     assert first.returncode != 0 and (parts / "settling").is_dir()
     assert build(parts, *reload).returncode == 0
-    assert record(parts) == record(one) and record(one)["remake_contacts"] is True and record(one)["reapply_fluid"]
+    assert record(parts) == record(one) and record(one)["remake_contacts"] is True and record(one)["keep_fluid_forces"]
     assert record(one)["settle"]["history"] != record(one_go)["settle"]["history"]
 
 
@@ -173,7 +173,7 @@ def test_a_preset_chooses_its_pre_settling_and_bad_input_is_refused(tmp_path):
     bed = quick_start(tmp_path / "soft", "quickremade")
     assert bed["status"] == "not settled" and bed["presettle"] == 10 and bed["soft_until_t_plus"] is None
     assert bed["settle"]["steps"] == round(0.5 / bed["dt_plus"] / 10)       # a 10 times longer step
-    assert bed["settle_step"] == 3.0 and bed["remake_contacts"] is True and bed["reapply_fluid"] is False
+    assert bed["settle_step"] == 3.0 and bed["remake_contacts"] is True and bed["keep_fluid_forces"] is False
     assert quick_start(tmp_path / "kept", "quickremade", "--no-remake-contacts")["remake_contacts"] is False
     for extra, message in ((["--preset", "huge"], "error: preset: 'huge' not allowed (smoke, quick"),
                            (["--presettle", "0"], "error: presettle: 0 not allowed (1 to 20)"),

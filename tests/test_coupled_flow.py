@@ -1,5 +1,7 @@
 """The flow coupled both ways in a YADE scene (profile='coupled'): the fluid's momentum
 changes by exactly the impulses it receives, and its start is the bed's Brinkman profile."""
+import os
+
 import numpy as np
 import pytest
 
@@ -51,10 +53,12 @@ def permanent_forces(ids):
     return np.array([list(O.forces.f(i)) for i in ids])
 
 
-def test_a_restored_checkpoint_has_its_fluid_forces_at_once_and_the_fluid_not_advanced(smoke_study, tmp_path):
+@pytest.mark.parametrize("kept", [True, False])
+def test_a_restored_checkpoint_has_its_fluid_forces_and_the_fluid_not_advanced(smoke_study, tmp_path, kept):
     """YADE does not save permanent forces: a scene just loaded would feel no fluid until the
-    runner's next refresh. flow.restore_checkpoint sets them at once (coupling.reapply), from the
-    coupled fluid as it was saved (not stepped again)."""
+    runner's next refresh. A checkpoint keeps them beside its scene and flow.restore_checkpoint sets
+    them again, to the bit; one saved without them (before session 10) gets the forces of its state
+    now, from the coupled fluid as it was saved (not stepped again)."""
     bed, _, _ = coupled_smoke_run(smoke_study.root, 3)
     runner = next(e for e in O.engines if e.label == "hydro")
     scene.advance(runner.iterLast + runner.iterPeriod + 1 - O.iter)    # one step past the next refresh
@@ -62,9 +66,14 @@ def test_a_restored_checkpoint_has_its_fluid_forces_at_once_and_the_fluid_not_ad
     before = np.array([list(O.forces.permF(i)) for i in ids])
     recorder = flow.Recorder(CASE, bed["surface_m"]["max"], bed)
     flow.save_checkpoint(str(tmp_path), 1, recorder)
+    if not kept:
+        os.remove(os.path.join(flow.latest_checkpoint(str(tmp_path)), scene.FLUID_FORCES))
     fluid = O.tags[coupling.FLUID_TAG]
     flow.restore_checkpoint(flow.latest_checkpoint(str(tmp_path)), recorder)
     after = permanent_forces(ids)
     assert O.tags[coupling.FLUID_TAG] == fluid
     assert np.abs(before[:, 0]).max() > 0                      # drag from the flow, not buoyancy alone
-    np.testing.assert_allclose(after, before, rtol=0, atol=1e-3 * np.abs(before).max())   # one step's motion apart
+    if kept:
+        assert np.array_equal(after, before)
+    else:                                                      # one step's motion apart
+        np.testing.assert_allclose(after, before, rtol=0, atol=1e-3 * np.abs(before).max())

@@ -89,9 +89,10 @@ def parse(argv):
                    help="after each settling checkpoint's reload, remake every contact in the collider's order with its "
                         "state (the same physics; the contact loop up to 1.6 times faster, bench/reload.py; Hertz law "
                         "only; default: the preset's)")
-    p.add_argument("--reapply-fluid", action=argparse.BooleanOptionalAction, default=None,
-                   help="after each settling checkpoint's reload, set the fluid forces at once (YADE does not save "
-                        "them: otherwise the grains feel no fluid until the next refresh; default: the preset's)")
+    p.add_argument("--keep-fluid-forces", action=argparse.BooleanOptionalAction, default=None,
+                   help="save the fluid forces with each settling checkpoint and set them again after its reload (YADE "
+                        "does not save them: otherwise the grains feel no fluid until the next refresh; default: the "
+                        "preset's)")
     p.add_argument("--damping", type=float, default=0.0,
                    help="numerical damping in fluid until first at rest, then off until at rest again (0-0.9)")
     p.add_argument("--cloud", choices=CLOUDS, default=CLOUDS[0], help="how the initial cloud is drawn")
@@ -114,7 +115,7 @@ def parse(argv):
     a = p.parse_args(argv)
     if a.preset not in PRESETS:
         p.exit(2, f"error: preset: {a.preset!r} not allowed ({', '.join(PRESETS)})\n")
-    for name in ("presettle", "settle_step", "remake_contacts", "reapply_fluid"):      # not given: the preset's
+    for name in ("presettle", "settle_step", "remake_contacts", "keep_fluid_forces"):      # not given: the preset's
         if getattr(a, name) is None:
             setattr(a, name, getattr(preset(a.preset), name))
     for name in ("u_star",) + params.CONTACT_FIELDS:
@@ -201,7 +202,7 @@ def settling_engines(case, args, meta, soft):
     O.tags["settle_stage"], O.tags["settle_soft"] = "0", repr(float(soft))
     O.tags["settle_step"] = repr(float(args.settle_step))
     O.tags["settle_remake_contacts"] = "1" if args.remake_contacts else "0"
-    O.tags["settle_reapply_fluid"] = "1" if args.reapply_fluid and fluid else "0"
+    O.tags["settle_keep_fluid_forces"] = "1" if args.keep_fluid_forces and fluid else "0"
     settling.soften(soft, runner)                # soft = 1 and settle_step = 1 leave the scene as it is
 
 
@@ -286,7 +287,7 @@ def make(args, wait=False):
                 cloud=args.cloud, cloud_fraction=args.cloud_fraction, extra_t_plus=args.extra_t_plus, damping=args.damping,
                 presettle=args.presettle if args.from_ is None else math.sqrt(args.contacts.young_factor),
                 settle_step=args.settle_step, remake_contacts=args.remake_contacts,
-                reapply_fluid=args.reapply_fluid,
+                keep_fluid_forces=args.keep_fluid_forces,
                 status=SETTLED if done else NOT_SETTLED,
                 settle=dict(t_plus=float(h["t_plus"]), steps=O.iter, mean_speed_u_star=float(h["mean"]),
                             quantile_speed_u_star=float(h["quantile"]), max_speed_u_star=float(h["max"]),

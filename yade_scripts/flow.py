@@ -229,7 +229,7 @@ def save_checkpoint(out, sample, recorder):
     if os.path.isdir(tmp):
         shutil.rmtree(tmp)
     os.makedirs(tmp)
-    O.save(os.path.join(tmp, "state.yade.gz"))
+    scene.save_state(tmp)
     np.savez(os.path.join(tmp, "recorder.npz"), rows=np.array(recorder.rows, dtype=float),
              profiles=np.array(recorder.profiles, dtype=float).reshape(len(recorder.profiles), recorder.n),
              start=np.asarray(recorder.start, dtype=float))
@@ -240,10 +240,9 @@ def save_checkpoint(out, sample, recorder):
 
 
 def restore_checkpoint(path, recorder):
-    """O.load a checkpoint, set its fluid forces at once (not saved by YADE: coupling.reapply) and
-    put the recorder back as it was; returns its sample index."""
-    O.load(os.path.join(path, "state.yade.gz"))
-    coupling.reapply()
+    """Load a checkpoint with its fluid forces (scene.load_state) and put the recorder back as it
+    was; returns its sample index."""
+    scene.load_state(path)
     data = np.load(os.path.join(path, "recorder.npz"))
     recorder.rebind()
     recorder.rows = [tuple(r) for r in data["rows"]]

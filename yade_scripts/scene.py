@@ -7,6 +7,7 @@ with no slip limit and no damping, not the paper's spring-dashpot-slider (docs/p
 "linear" law (engines/contacts.py) has a slip-limited twist, for measuring what twisting does.
 """
 import math
+import os
 
 import numpy as np
 
@@ -19,6 +20,32 @@ from yade import (O, Matrix3, Vector3, utils, FrictMat, CohFrictMat, ForceResett
                   Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin,
                   Ip2_CohFrictMat_CohFrictMat_CohFrictPhys, Law2_ScGeom6D_CohFrictPhys_CohesionMoment,
                   NewtonIntegrator)
+
+
+STATE, FLUID_FORCES = "state.yade.gz", "fluid_forces.npz"    # a saved state's files in its folder
+
+
+def save_state(folder):
+    """O.save the scene into folder/state.yade.gz, and the fluid forces its runner last set into
+    folder/fluid_forces.npz: YADE does not save permanent forces, and a scene loaded without them
+    feels no fluid until the runner's next refresh."""
+    O.save(os.path.join(folder, STATE))
+    forces = coupling.applied()
+    if forces is not None:
+        np.savez(os.path.join(folder, FLUID_FORCES), **dict(zip(("ids", "force", "torque"), forces)))
+
+
+def load_state(folder, fluid_forces=True):
+    """O.load folder/state.yade.gz; with ``fluid_forces``, set its saved fluid forces again
+    (coupling.restore: the scene goes on as if never saved, to round-off), or for a state saved
+    without them (before session 10) the fluid forces of the state now (coupling.reapply)."""
+    O.load(os.path.join(folder, STATE))
+    path = os.path.join(folder, FLUID_FORCES)
+    if fluid_forces and os.path.exists(path):
+        with np.load(path) as saved:
+            coupling.restore(saved["ids"], saved["force"], saved["torque"])
+    elif fluid_forces and coupling.refreshed():
+        coupling.reapply()
 
 
 def contact_record(case, contacts):

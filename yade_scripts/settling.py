@@ -78,7 +78,7 @@ def save(out, history):
     tmp, final = os.path.join(out, ".tmp-" + SETTLING), os.path.join(out, SETTLING)
     shutil.rmtree(tmp, ignore_errors=True)
     os.makedirs(tmp)
-    O.save(os.path.join(tmp, "state.yade.gz"))
+    scene.save_state(tmp)
     np.savez(os.path.join(tmp, "history.npz"), **{k: np.array([h[k] for h in history]) for k in history[0]})
     shutil.rmtree(final, ignore_errors=True)
     os.rename(tmp, final)
@@ -101,15 +101,14 @@ def load(out):
     """(history, wall seconds spent) of a saved settling state, loaded into O; ([], 0) if none.
     With the build's ``remake_contacts`` every contact is remade in the collider's order with its
     state (scene.remake_contacts: the same physics, a contact loop up to 1.6 times faster); with its
-    ``reapply_fluid`` the fluid forces are set at once (coupling.reapply), not at the next refresh."""
+    ``keep_fluid_forces`` the fluid forces saved with the state are set again (scene.load_state),
+    so that the grains do not wait for the next refresh without buoyancy and drag."""
     folder = os.path.join(out, SETTLING)
     if not os.path.exists(os.path.join(folder, "history.npz")):
         return [], 0.0
-    O.load(os.path.join(folder, "state.yade.gz"))
+    scene.load_state(folder, fluid_forces=_tag_on("settle_keep_fluid_forces"))
     if _tag_on("settle_remake_contacts"):
         scene.remake_contacts()
-    if _tag_on("settle_reapply_fluid"):
-        coupling.reapply()
     data = np.load(os.path.join(folder, "history.npz"))
     keys = list(data.keys())
     return [{k: data[k][i] for k in keys} for i in range(len(data["mean"]))], float(O.tags["settle_wall_s"])
