@@ -36,15 +36,21 @@ def save_state(folder):
 
 
 def load_state(folder, fluid_forces=True):
-    """O.load folder/state.yade.gz; with ``fluid_forces``, set its saved fluid forces again
-    (coupling.restore: the scene goes on as if never saved, to round-off), or for a state saved
-    without them (before session 10) the fluid forces of the state now (coupling.reapply)."""
+    """O.load folder/state.yade.gz, with its fluid forces unless told not to (restore_fluid_forces)."""
     O.load(os.path.join(folder, STATE))
+    if fluid_forces:
+        restore_fluid_forces(folder)
+
+
+def restore_fluid_forces(folder):
+    """Set the fluid forces saved in folder again on the scene just loaded from it (coupling.restore:
+    it goes on as if never saved, to round-off); for a state saved without them (before session 10),
+    the fluid forces of its state now (coupling.reapply)."""
     path = os.path.join(folder, FLUID_FORCES)
-    if fluid_forces and os.path.exists(path):
+    if os.path.exists(path):
         with np.load(path) as saved:
             coupling.restore(saved["ids"], saved["force"], saved["torque"])
-    elif fluid_forces and coupling.refreshed():
+    elif coupling.refreshed():
         coupling.reapply()
 
 

@@ -106,7 +106,9 @@ def load(out):
     folder = os.path.join(out, SETTLING)
     if not os.path.exists(os.path.join(folder, "history.npz")):
         return [], 0.0
-    scene.load_state(folder, fluid_forces=_tag_on("settle_keep_fluid_forces"))
+    scene.load_state(folder, fluid_forces=False)
+    if _tag_on("settle_keep_fluid_forces"):              # the build's choice, as the state records it
+        scene.restore_fluid_forces(folder)
     if _tag_on("settle_remake_contacts"):
         scene.remake_contacts()
     data = np.load(os.path.join(folder, "history.npz"))
