@@ -53,6 +53,9 @@ def wait_for_checkpoint(root, name, timeout=120):
     raise TimeoutError(f"{name}: no checkpoint after {timeout} s")
 
 
+REQUEUE_GRACE_S = 20      # a requeued task pending this long is started at once (sessions 8-10: "Job 5 already killed")
+
+
 def test_runs_requeued_or_warned_while_running_end_as_a_run_never_stopped(slurm, smoke_study, tmp_path):
     root = str(tmp_path / "results")
     shutil.copytree(bed_folder(smoke_study.root, "smoke", 5, 1), bed_folder(root, "smoke", 5, 1))
@@ -66,11 +69,15 @@ def test_runs_requeued_or_warned_while_running_end_as_a_run_never_stopped(slurm,
     assert slurm.run(["scontrol", "requeue", tasks["requeued"]]).returncode == 0        # killed, put back
     wait_for_checkpoint(root, "warned")
     assert slurm.run(["scancel", "--signal=USR1", "--batch", tasks["warned"]]).returncode == 0   # the time-limit warning
-    deadline = time.time() + 300             # 120 s ran out once in a full suite (session 8): a wait, not a timing
+    deadline, pending_since = time.time() + 300, {}    # 120 s ran out once in a full suite (session 8)
     while time.time() < deadline and any(results.read_json(os.path.join(run_folder(root, "smoke", n), "meta.json"))
                                          .get("status") != "complete" for n in tasks):
-        for task in tasks.values():           # a requeued job waits for its BeginTime (~2 min): start it now
-            slurm.run(["scontrol", "update", f"JobId={task}", "StartTime=now"])
+        for task in tasks.values():           # a requeued job waits for its BeginTime (~2 min): start it sooner,
+            state = slurm.run(["squeue", "-h", "-j", task, "-o", "%T"]).stdout.strip()   # but not at once: slurmd
+            if state != "PENDING":            # refuses a launch just after it killed the job ("already killed")
+                pending_since.pop(task, None)
+            elif time.time() - pending_since.setdefault(task, time.time()) >= REQUEUE_GRACE_S:
+                slurm.run(["scontrol", "update", f"JobId={task}", "StartTime=now"])
         time.sleep(0.5)
     slurm.wait_idle(job_ids(root)["analysis"])
     logs = {n: open(os.path.join(root, "smoke", "slurm", f"runs-smoke-case5_seed1-{array}_{k}.out")).read()
