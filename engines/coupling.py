@@ -299,10 +299,7 @@ class Coupling:
 
     def set_forces(self, advance):
         """Compute the fluid forces now (compute) and set them as permanent forces and torques."""
-        force, torque = self.compute(advance)
-        # map() with no Python loop; a list converts to Vector3 ~5x faster than Vector3(x, y, z)
-        deque(map(O.forces.setPermF, self.ids, force.tolist()), maxlen=0)
-        deque(map(O.forces.setPermT, self.ids, torque.tolist()), maxlen=0)
+        set_permanent(self.ids, *self.compute(advance))
 
     def refresh(self):
         self.set_forces(advance=True)
@@ -312,6 +309,13 @@ class Coupling:
             for s, u in zip(self.lid, u_lid.tolist()):
                 s.vel = (u, 0.0, 0.0)
             self.lid_factor = factor
+
+
+def set_permanent(ids, force, torque):
+    """Set (N, 3) force and torque arrays as the permanent forces and torques of N bodies: map() with
+    no Python loop; a list converts to Vector3 ~5x faster than Vector3(x, y, z)."""
+    deque(map(O.forces.setPermF, ids, force.tolist()), maxlen=0)
+    deque(map(O.forces.setPermT, ids, torque.tolist()), maxlen=0)
 
 
 def vectors_of(getter, items):
@@ -379,9 +383,7 @@ def restore(ids, force, torque):
     """Set again, after O.load, the fluid forces that ``applied`` read before the save: the scene
     goes on as if it had not been saved (to round-off: a loaded scene sums its contacts in another
     order)."""
-    ids = np.asarray(ids).tolist()
-    deque(map(O.forces.setPermF, ids, np.asarray(force).tolist()), maxlen=0)
-    deque(map(O.forces.setPermT, ids, np.asarray(torque).tolist()), maxlen=0)
+    set_permanent(np.asarray(ids).tolist(), np.asarray(force), np.asarray(torque))
 
 
 def reapply():
