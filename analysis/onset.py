@@ -112,6 +112,30 @@ def _bed(row):
     return row["d_mm"], round(row["theta"], 6), row["seed"]
 
 
+def to_watch(out):
+    """{d_mm: thetas} the longer watch holds: each size's highest theta at which no bed moved within T_obs, and
+    every theta above it at which not every bed did (where the onset's interval is open)."""
+    found = {}
+    for d, sweep in by_theta(out).items():
+        low, high = thresholds.onset([(theta, [b["moved"] for b in beds]) for theta, beds in sweep])
+        if low is not None:
+            found[d] = tuple(theta for theta, _ in sweep if theta >= low and (high is None or theta < high))
+    return found
+
+
+def watched_intervals(watched, short):
+    """{d_mm: (low, high)} of theta_c for an observation as long as the watch's: each watched theta by its
+    watch, each theta above the highest watched one by its 40 t+ runs (every bed there moved within 40 t+, the
+    watch's first 40 t+ at a stronger flow); the thetas below the watch, held 40 t+ only, enter neither end."""
+    held, found = by_theta(watched), {}
+    for d, sweep in by_theta(short).items():
+        if d in held:
+            top = max(theta for theta, _ in held[d])
+            above = [(theta, beds) for theta, beds in sweep if theta > top]
+            found[d] = thresholds.onset([(theta, [b["moved"] for b in beds]) for theta, beds in held[d] + above])
+    return found
+
+
 def watch_markdown(watched, short):
     """The longer watch, bed by bed, beside the same bed's 40 t+ run at that theta: the count within the watch's
     first 40 t+ (the same flow to that time) and within all of it."""
@@ -128,14 +152,23 @@ def watch_markdown(watched, short):
 
 
 def watch_summary(watched, short):
-    """How many watched beds moved, against the same beds in their 40 t+ runs."""
-    kept = {_bed(w) for w in watched}
-    before = [r for r in short if _bed(r) in kept]
-    w = watched[0]
-    return (f"Held {w['observe_t_plus'] / OBSERVE_T_PLUS:g} times longer ({w['observe_t_plus']:g} t+, "
-            f"{w['observe_s']:.2g} s), {sum(x['moved'] for x in watched)} of {len(watched)} watched beds of "
-            f"{w['d_mm']:g} mm at theta = {w['theta']:.3g} moved by the same count of {thresholds.MOVED_GRAINS} "
-            f"grains; in their 40 t+ runs, {sum(r['moved'] for r in before)} of {len(before)} had.")
+    """How many watched beds moved at each size and theta, against the same beds in their 40 t+ runs, and the
+    onset interval each size's watch gives beside its 40 t+ one."""
+    before = {_bed(r): r for r in short}
+    longest = max(w["observe_t_plus"] for w in watched)
+    parts = []
+    for d, sweep in by_theta(watched).items():
+        for theta, beds in sweep:
+            alone = [before[_bed(b)] for b in beds if _bed(b) in before]
+            parts.append(f"{d:g} mm at theta = {theta:.3g} ({_span([b['observe_s'] for b in beds], '{:.2g}')} s), "
+                         f"{sum(b['moved'] for b in beds)} of {len(beds)} (in their 40 t+ runs, "
+                         f"{sum(r['moved'] for r in alone)} of {len(alone)})")
+    short_intervals = intervals(short)
+    spans = [f"{d:g} mm {shields.interval_text(*i)} (40 t+: {shields.interval_text(*short_intervals[d])})"
+             for d, i in watched_intervals(watched, short).items()]
+    return (f"Held {longest / OBSERVE_T_PLUS:g} times longer ({longest:g} t+), the watched beds that moved by the same "
+            f"count of {thresholds.MOVED_GRAINS} grains: {'; '.join(parts)}. The onset interval over the watch: "
+            f"{'; '.join(spans) if spans else 'no size watched beside its 40 t+ runs'}.")
 
 
 def report(declared, root, out, watched=()):

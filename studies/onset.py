@@ -2,7 +2,7 @@
 (d = 0.15 and 0.2 mm), then a smaller sand (0.1 mm), with the flow coupled both ways, at thetas around the Shields study's thresholds,
 three beds each, each bed settled at its own u* (the Shields study's beds where its theta is the same),
 held 40 t+ after the 20 t+ ramp; a bed is set moving when 3 grains cross a plane within that time. Then a
-longer watch: the three beds of 0.15 mm at the highest theta at which none moved, held 300 t+."""
+longer watch: the three beds of each size at the thetas where the 40 t+ onset is open, held 300 t+."""
 from analysis import onset
 from study.declare import Study, run
 from studies.shields import refresh, u_star
@@ -14,8 +14,11 @@ SMALLER_D_MM, SMALLER_CASE = 0.1, 2
 SMALLER = (0.06, 0.08, 0.1, 0.12)
 SEEDS = (1, 2, 3)
 DURATION_T_PLUS = 60.0                                     # 20 t+ ramp + onset.OBSERVE_T_PLUS
-# the longer watch (declared on 2026-12-22, before its runs): 0.15 mm at 0.06, where no bed moved in 40 t+
-WATCHED_CASE, WATCHED_THETA, WATCH_T_PLUS = 2, 0.06, 300.0
+# the longer watch, by the rule of analysis.onset.to_watch (each size's highest theta at which no bed moved in 40 t+,
+# and every theta above it at which not every bed did): 0.15 mm declared on 2026-12-22, 0.1 and 0.2 mm on
+# 2026-12-23, each before its runs. {(case, d_mm): thetas}
+WATCH = {(2, 0.0): (0.06,), (5, 0.0): (0.05, 0.06), (SMALLER_CASE, SMALLER_D_MM): (0.06,)}
+WATCH_T_PLUS = 300.0
 
 
 def onset_run(c, theta, seed, d_mm=0.0, observe_t_plus=None):
@@ -30,6 +33,7 @@ def onset_run(c, theta, seed, d_mm=0.0, observe_t_plus=None):
 RUNS = tuple(onset_run(c, theta, seed) for grid in (THETA, WIDER) for seed in SEEDS for c in sorted(grid)
              for theta in grid[c]) + \
     tuple(onset_run(SMALLER_CASE, theta, seed, SMALLER_D_MM) for seed in SEEDS for theta in SMALLER)
-WATCHED = tuple(onset_run(WATCHED_CASE, WATCHED_THETA, seed, observe_t_plus=WATCH_T_PLUS) for seed in SEEDS)
+WATCHED = tuple(onset_run(c, theta, seed, d_mm, observe_t_plus=WATCH_T_PLUS)
+                for (c, d_mm), thetas in WATCH.items() for theta in thetas for seed in SEEDS)
 STUDY = Study("onset", "the onset an experiment would report: three grain sizes, three beds a theta, 40 t+ observed; "
-              "one theta watched 300 t+", RUNS + WATCHED, lambda root, out: onset.report(RUNS, root, out, WATCHED))
+              "the open thetas watched 300 t+", RUNS + WATCHED, lambda root, out: onset.report(RUNS, root, out, WATCHED))

@@ -2,6 +2,8 @@
 import numpy as np
 
 from analysis import onset
+from studies import onset as onset_study
+from study import paths
 from study.runs import Run
 
 D, NU, G, S = 2e-4, 1e-6, 9.81, 2.65
@@ -60,6 +62,28 @@ def test_a_longer_watch_counts_the_grains_that_cross_after_its_first_40_t_plus()
     assert watched["crossed"] == 7 and watched["moved"] and watched["observe_t_plus"] == 300.0
     text = onset.watch_markdown([watched], [short, onset.run_row(bed(0.06, 2, 0.0))])
     assert "| 0.2 | 0.06 | 1 | 1 (1) | 7 | yes |" in text
-    assert "Held 7.5 times longer (300 t+," in text
-    assert "1 of 1 watched beds of 0.2 mm at theta = 0.06 moved by the same count of 3 grains; in their 40 t+ runs, " \
-           "0 of 1 had." in text
+    assert "Held 7.5 times longer (300 t+)" in text
+    assert "0.2 mm at theta = 0.06 (1.5 s), 1 of 1 (in their 40 t+ runs, 0 of 1)" in text
+
+
+def test_the_watch_holds_the_thetas_where_the_onset_is_open():
+    assert onset.to_watch(sweep()) == {0.2: (0.04, 0.05)}
+    every = [r for r in sweep() if r["theta"] >= 0.06]
+    assert onset.to_watch(every) == {}                                  # every bed moved at every theta: none open
+
+
+def test_a_watch_that_sets_the_open_thetas_moving_lowers_the_onset_interval_and_one_that_does_not_keeps_it():
+    short = sweep()
+    creeping = [onset.run_row(bed(theta, k, 0.02, duration=320.0)) for theta in (0.04, 0.05) for k in (1, 2, 3)]
+    assert onset.watched_intervals(creeping, short) == {0.2: (None, 0.04)}
+    still = [onset.run_row(bed(theta, k, 0.0, duration=320.0)) for theta in (0.04, 0.05) for k in (1, 2, 3)]
+    assert onset.watched_intervals(still, short) == {0.2: (0.05, 0.06)}
+    assert "The onset interval over the watch: 0.2 mm 0.05 to 0.06 (40 t+: 0.04 to 0.06)." in \
+        onset.watch_summary(still, short)
+
+
+def test_the_declared_watch_is_the_rule_applied_to_the_committed_40_t_plus_runs():
+    beds = onset.rows(onset_study.RUNS, paths.REFERENCE)[0]
+    declared = {(d_mm or {2: 0.15, 5: 0.2}[c]): thetas for (c, d_mm), thetas in onset_study.WATCH.items()}
+    assert {round(d, 6): tuple(float(f"{t:.3g}") for t in thetas) for d, thetas in onset.to_watch(beds).items()} \
+        == declared                                                  # theta from the run's u*, to round-off
