@@ -12,10 +12,12 @@ WIDER = {2: (0.12,), 5: (0.08,)}                           # the next theta up, 
 # a third, smaller sand: case 2's quartz in water at 0.1 mm, on the 0.15 mm grid (no Shields run to centre it on)
 SMALLER_D_MM, SMALLER_CASE = 0.1, 2
 SMALLER = (0.06, 0.08, 0.1, 0.12)
+# a finer grid where every size's 40 t+ interval spans 0.06 to 0.08 or more (declared on 2026-12-23, before its runs)
+FINER = {(2, 0.0): (0.07,), (5, 0.0): (0.07,), (SMALLER_CASE, SMALLER_D_MM): (0.07,)}
 SEEDS = (1, 2, 3)
 DURATION_T_PLUS = 60.0                                     # 20 t+ ramp + onset.OBSERVE_T_PLUS
-# the longer watch, by the rule of analysis.onset.to_watch (each size's highest theta at which no bed moved in 40 t+,
-# and every theta above it at which not every bed did): 0.15 mm declared on 2026-12-22, 0.1 and 0.2 mm on
+# the longer watch, by the rule of analysis.onset.to_watch on GRID_RUNS (each size's highest theta at which no bed
+# moved in 40 t+, and every theta above it at which not every bed did): 0.15 mm declared on 2026-12-22, 0.1 and 0.2 mm on
 # 2026-12-23, each before its runs. {(case, d_mm): thetas}
 WATCH = {(2, 0.0): (0.06,), (5, 0.0): (0.05, 0.06), (SMALLER_CASE, SMALLER_D_MM): (0.06,)}
 WATCH_T_PLUS = 300.0
@@ -30,9 +32,12 @@ def onset_run(c, theta, seed, d_mm=0.0, observe_t_plus=None):
                profile="coupled", u_star=u, iter_period=refresh(c, u, d_mm), **({"d_mm": d_mm} if d_mm else {}))
 
 
-RUNS = tuple(onset_run(c, theta, seed) for grid in (THETA, WIDER) for seed in SEEDS for c in sorted(grid)
-             for theta in grid[c]) + \
+GRID_RUNS = tuple(onset_run(c, theta, seed) for grid in (THETA, WIDER) for seed in SEEDS for c in sorted(grid)
+                  for theta in grid[c]) + \
     tuple(onset_run(SMALLER_CASE, theta, seed, SMALLER_D_MM) for seed in SEEDS for theta in SMALLER)
+FINER_RUNS = tuple(onset_run(c, theta, seed, d_mm) for (c, d_mm), thetas in FINER.items() for theta in thetas
+                   for seed in SEEDS)
+RUNS = GRID_RUNS + FINER_RUNS
 WATCHED = tuple(onset_run(c, theta, seed, d_mm, observe_t_plus=WATCH_T_PLUS)
                 for (c, d_mm), thetas in WATCH.items() for theta in thetas for seed in SEEDS)
 STUDY = Study("onset", "the onset an experiment would report: three grain sizes, three beds a theta, 40 t+ observed; "

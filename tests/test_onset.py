@@ -82,8 +82,8 @@ def test_a_watch_that_sets_the_open_thetas_moving_lowers_the_onset_interval_and_
         onset.watch_summary(still, short)
 
 
-def test_the_declared_watch_is_the_rule_applied_to_the_committed_40_t_plus_runs():
-    beds = onset.rows(onset_study.RUNS, paths.REFERENCE)[0]
+def test_the_declared_watch_is_the_rule_applied_to_the_committed_40_t_plus_runs_of_its_grid():
+    beds = onset.rows(onset_study.GRID_RUNS, paths.REFERENCE)[0]
     declared = {(d_mm or {2: 0.15, 5: 0.2}[c]): thetas for (c, d_mm), thetas in onset_study.WATCH.items()}
     assert {round(d, 6): tuple(float(f"{t:.3g}") for t in thetas) for d, thetas in onset.to_watch(beds).items()} \
         == declared                                                  # theta from the run's u*, to round-off
