@@ -80,12 +80,22 @@ def markdown(out, missing):
     return "\n".join(lines) + "\n"
 
 
-def figure(out):
+def _interval_bar(ax, d, low, high, colour, shift, label, dashed=False):
+    """theta_c's interval for size ``d`` as a bar beside its beds, at ``shift`` times the R* of its middle."""
+    mid = np.sqrt(low * high)
+    bar = ax.errorbar(shields.grain_reynolds(mid, reference.d_star(1e-3 * d)) * shift, mid,
+                      yerr=[[mid - low], [high - mid]], fmt="_", ms=8, color=colour, capsize=2, label=label)
+    if dashed:
+        bar.lines[2][0].set_linestyle("--")
+
+
+def figure(out, watched=()):
     """The Shields diagram: each theta of each size with the share of its beds set moving (filled: every
-    bed, half-filled: some, open: none) and the onset interval (bar), beside the laminar band and the
-    turbulent curves."""
+    bed, half-filled: some, open: none) and the onset interval (bar), the interval over the longer watch of
+    ``watched`` beside it (dashed), the laminar band and the turbulent curves."""
     fig, ax = plt.subplots(figsize=(4.2, 3.6))
     shields.curves(ax)
+    longer = watched_intervals(watched, out) if watched else {}
     for (d, sweep), (low, high) in zip(by_theta(out).items(), intervals(out).values()):
         colour, marker = shields.size_style(d)
         for j, (theta, beds) in enumerate(sweep):
@@ -93,10 +103,10 @@ def figure(out):
             ax.plot(beds[0]["r_star"], theta, marker, ms=5, color=colour, mfc=colour if share > 0 else "none",
                     fillstyle="full" if share in (0, 1) else "bottom", label=f"beds, d = {d:g} mm" if j == 0 else None)
         if low is not None and high is not None:
-            mid = np.sqrt(low * high)
-            ax.errorbar(shields.grain_reynolds(mid, reference.d_star(1e-3 * d)) * 1.1, mid,
-                        yerr=[[mid - low], [high - mid]], fmt="_", ms=8, color=colour, capsize=2,
-                        label=f"onset, d = {d:g} mm")
+            _interval_bar(ax, d, low, high, colour, 1.1, f"onset in 40 t+, d = {d:g} mm")
+        if None not in longer.get(d, (None,)):
+            _interval_bar(ax, d, *longer[d], colour, 1.25, f"onset in {watched[0]['observe_t_plus']:g} t+, d = {d:g} mm",
+                          dashed=True)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("$R_* = u_* d / \\nu$")
@@ -175,7 +185,7 @@ def report(declared, root, out, watched=()):
     """The onset study's blocks, and fig_onset in ``out``: the onset at T_obs = 40 t+ over ``declared``, and the
     longer watch of ``watched`` beside the same beds' 40 t+ runs."""
     found, missing = rows(declared, root)
-    blocks = block("onset", found, missing, markdown, figure, out)
     long, left = rows(watched, root)
+    blocks = block("onset", found, missing, markdown, lambda beds: figure(beds, long), out)
     blocks["watch"] = "\n".join(([watch_markdown(long, found)] if long else []) + stored.left_out(left)).strip()
     return blocks

@@ -82,6 +82,16 @@ def test_a_watch_that_sets_the_open_thetas_moving_lowers_the_onset_interval_and_
         onset.watch_summary(still, short)
 
 
+def test_the_figure_sets_the_interval_over_the_watch_dashed_beside_the_40_t_plus_one():
+    still = [onset.run_row(bed(theta, k, 0.0, duration=320.0)) for theta in (0.04, 0.05) for k in (1, 2, 3)]
+    ax = onset.figure(sweep(), still).axes[0]
+    bars = {c.get_label(): c for c in ax.containers}
+    spans = {label: tuple(np.round(np.sort(bar.lines[2][0].get_segments()[0][:, 1]), 6)) for label, bar in bars.items()}
+    assert spans == {"onset in 40 t+, d = 0.2 mm": (0.04, 0.06), "onset in 300 t+, d = 0.2 mm": (0.05, 0.06)}
+    assert bars["onset in 300 t+, d = 0.2 mm"].lines[2][0].get_linestyle()[0][1] is not None      # dashed
+    assert bars["onset in 40 t+, d = 0.2 mm"].lines[2][0].get_linestyle()[0][1] is None           # solid
+
+
 def test_the_declared_watch_is_the_rule_applied_to_the_committed_40_t_plus_runs_of_its_grid():
     beds = onset.rows(onset_study.GRID_RUNS, paths.REFERENCE)[0]
     declared = {(d_mm or {2: 0.15, 5: 0.2}[c]): thetas for (c, d_mm), thetas in onset_study.WATCH.items()}
