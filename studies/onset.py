@@ -20,6 +20,8 @@ DURATION_T_PLUS = 60.0                                     # 20 t+ ramp + onset.
 # moved in 40 t+, and every theta above it at which not every bed did): 0.15 mm declared on 2026-12-22, 0.1 and 0.2 mm on
 # 2026-12-23, each before its runs. {(case, d_mm): thetas}
 WATCH = {(2, 0.0): (0.06,), (5, 0.0): (0.05, 0.06), (SMALLER_CASE, SMALLER_D_MM): (0.06,)}
+# the same rule on RUNS, once the finer grid ran, adds 0.07 to every size (declared on 2026-12-23, before its runs)
+WATCH_FINER = {(2, 0.0): (0.07,), (5, 0.0): (0.07,), (SMALLER_CASE, SMALLER_D_MM): (0.07,)}
 WATCH_T_PLUS = 300.0
 
 
@@ -39,6 +41,7 @@ FINER_RUNS = tuple(onset_run(c, theta, seed, d_mm) for (c, d_mm), thetas in FINE
                    for seed in SEEDS)
 RUNS = GRID_RUNS + FINER_RUNS
 WATCHED = tuple(onset_run(c, theta, seed, d_mm, observe_t_plus=WATCH_T_PLUS)
-                for (c, d_mm), thetas in WATCH.items() for theta in thetas for seed in SEEDS)
+                for watch in (WATCH, WATCH_FINER) for (c, d_mm), thetas in watch.items() for theta in thetas
+                for seed in SEEDS)
 STUDY = Study("onset", "the onset an experiment would report: three grain sizes, three beds a theta, 40 t+ observed; "
               "the open thetas watched 300 t+", RUNS + WATCHED, lambda root, out: onset.report(RUNS, root, out, WATCHED))

@@ -92,8 +92,19 @@ def test_the_figure_sets_the_interval_over_the_watch_dashed_beside_the_40_t_plus
     assert bars["onset in 40 t+, d = 0.2 mm"].lines[2][0].get_linestyle()[0][1] is None           # solid
 
 
+def _watch_by_size(watch):
+    return {(d_mm or {2: 0.15, 5: 0.2}[c]): set(thetas) for (c, d_mm), thetas in watch.items()}
+
+
+def _rule_on(runs):
+    beds = onset.rows(runs, paths.REFERENCE)[0]
+    return {round(d, 6): {float(f"{t:.3g}") for t in thetas} for d, thetas in onset.to_watch(beds).items()}  # theta from u*
+
+
 def test_the_declared_watch_is_the_rule_applied_to_the_committed_40_t_plus_runs_of_its_grid():
-    beds = onset.rows(onset_study.GRID_RUNS, paths.REFERENCE)[0]
-    declared = {(d_mm or {2: 0.15, 5: 0.2}[c]): thetas for (c, d_mm), thetas in onset_study.WATCH.items()}
-    assert {round(d, 6): tuple(float(f"{t:.3g}") for t in thetas) for d, thetas in onset.to_watch(beds).items()} \
-        == declared                                                  # theta from the run's u*, to round-off
+    assert _rule_on(onset_study.GRID_RUNS) == _watch_by_size(onset_study.WATCH)
+
+
+def test_the_finer_watch_holds_what_the_rule_adds_once_the_finer_grid_ran():
+    first, rule = _watch_by_size(onset_study.WATCH), _rule_on(onset_study.RUNS)
+    assert {d: thetas - first.get(d, set()) for d, thetas in rule.items()} == _watch_by_size(onset_study.WATCH_FINER)
