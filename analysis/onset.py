@@ -134,15 +134,19 @@ def to_watch(out):
 
 
 def watched_intervals(watched, short):
-    """{d_mm: (low, high)} of theta_c for an observation as long as the watch's: each watched theta by its
-    watch, each theta above the highest watched one by its 40 t+ runs (every bed there moved within 40 t+, the
-    watch's first 40 t+ at a stronger flow); the thetas below the watch, held 40 t+ only, enter neither end."""
+    """{d_mm: (low, high)} of theta_c for an observation as long as the watch's: each theta watched on every bed
+    of its 40 t+ runs by its watch, each theta above the highest such one by its 40 t+ runs (by the rule of
+    to_watch, every bed there moved within 40 t+, the watch's first 40 t+ at a stronger flow, once the whole
+    watch ran); a theta watched on only some of its beds stands by its 40 t+ runs above that one and enters
+    neither end below it, as the thetas below the watch do."""
     held, found = by_theta(watched), {}
     for d, sweep in by_theta(short).items():
-        if d in held:
-            top = max(theta for theta, _ in held[d])
+        beds_at = {theta: len(beds) for theta, beds in sweep}
+        whole = [(theta, beds) for theta, beds in held.get(d, []) if len(beds) == beds_at.get(theta)]
+        if whole:
+            top = max(theta for theta, _ in whole)
             above = [(theta, beds) for theta, beds in sweep if theta > top]
-            found[d] = thresholds.onset([(theta, [b["moved"] for b in beds]) for theta, beds in held[d] + above])
+            found[d] = thresholds.onset([(theta, [b["moved"] for b in beds]) for theta, beds in whole + above])
     return found
 
 
@@ -178,7 +182,7 @@ def watch_summary(watched, short):
              for d, i in watched_intervals(watched, short).items()]
     return (f"Held {longest / OBSERVE_T_PLUS:g} times longer ({longest:g} t+), the watched beds that moved by the same "
             f"count of {thresholds.MOVED_GRAINS} grains: {'; '.join(parts)}. The onset interval over the watch: "
-            f"{'; '.join(spans) if spans else 'no size watched beside its 40 t+ runs'}.")
+            f"{'; '.join(spans) if spans else 'no size watched on every bed of a theta yet'}.")
 
 
 def report(declared, root, out, watched=()):

@@ -82,6 +82,15 @@ def test_a_watch_that_sets_the_open_thetas_moving_lowers_the_onset_interval_and_
         onset.watch_summary(still, short)
 
 
+def test_a_theta_watched_on_only_some_of_its_beds_stands_by_its_40_t_plus_runs():
+    short = sweep()
+    still = [onset.run_row(bed(0.04, k, 0.0, duration=320.0)) for k in (1, 2, 3)]
+    one_creeping = [onset.run_row(bed(0.05, 1, 0.02, duration=320.0))]      # 1 of the 3 beds at 0.05 watched
+    assert onset.watched_intervals(still + one_creeping, short) == {0.2: (0.04, 0.06)}
+    assert onset.watched_intervals(one_creeping, short) == {}
+    assert "no size watched on every bed of a theta yet" in onset.watch_summary(one_creeping, short)
+
+
 def test_the_figure_sets_the_interval_over_the_watch_dashed_beside_the_40_t_plus_one():
     still = [onset.run_row(bed(theta, k, 0.0, duration=320.0)) for theta in (0.04, 0.05) for k in (1, 2, 3)]
     ax = onset.figure(sweep(), still).axes[0]
