@@ -177,11 +177,14 @@ def watch_summary(watched, short):
             parts.append(f"{d:g} mm at theta = {theta:.3g} ({_span([b['observe_s'] for b in beds], '{:.2g}')} s), "
                          f"{sum(b['moved'] for b in beds)} of {len(beds)} (in their 40 t+ runs, "
                          f"{sum(r['moved'] for r in alone)} of {len(alone)})")
+    resting = [b for b in watched if _bed(b) in before and not before[_bed(b)]["moved"]]
     short_intervals = intervals(short)
     spans = [f"{d:g} mm {shields.interval_text(*i)} (40 t+: {shields.interval_text(*short_intervals[d])})"
              for d, i in watched_intervals(watched, short).items()]
     return (f"Held {longest / OBSERVE_T_PLUS:g} times longer ({longest:g} t+), the watched beds that moved by the same "
-            f"count of {thresholds.MOVED_GRAINS} grains: {'; '.join(parts)}. The onset interval over the watch: "
+            f"count of {thresholds.MOVED_GRAINS} grains: {'; '.join(parts)}. Of the watched beds at rest in their "
+            f"40 t+ runs, {sum(b['moved'] for b in resting)} of {len(resting)} moved within the {longest:g} t+. "
+            f"The onset interval over the watch: "
             f"{'; '.join(spans) if spans else 'no size watched on every bed of a theta yet'}.")
 
 

@@ -80,6 +80,9 @@ def test_a_watch_that_sets_the_open_thetas_moving_lowers_the_onset_interval_and_
     assert onset.watched_intervals(still, short) == {0.2: (0.05, 0.06)}
     assert "The onset interval over the watch: 0.2 mm 0.05 to 0.06 (40 t+: 0.04 to 0.06)." in \
         onset.watch_summary(still, short)
+    assert "Of the watched beds at rest in their 40 t+ runs, 0 of 5 moved within the 300 t+." in \
+        onset.watch_summary(still, short)
+    assert "Of the watched beds at rest in their 40 t+ runs, 5 of 5 moved" in onset.watch_summary(creeping, short)
 
 
 def test_a_theta_watched_on_only_some_of_its_beds_stands_by_its_40_t_plus_runs():
