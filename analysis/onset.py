@@ -47,10 +47,14 @@ def by_theta(out):
     return {d: sorted(thetas.items()) for d, thetas in sorted(found.items())}
 
 
+def _onset(sweep):
+    """thresholds.onset of [(theta, [row of each bed])], by whether each bed moved."""
+    return thresholds.onset([(theta, [b["moved"] for b in beds]) for theta, beds in sweep])
+
+
 def intervals(out):
     """{d_mm: (no bed moved up to, every bed moved from)} by thresholds.onset."""
-    return {d: thresholds.onset([(theta, [b["moved"] for b in beds]) for theta, beds in sweep])
-            for d, sweep in by_theta(out).items()}
+    return {d: _onset(sweep) for d, sweep in by_theta(out).items()}
 
 
 def _span(values, fmt):
@@ -127,18 +131,17 @@ def to_watch(out):
     every theta above it at which not every bed did (where the onset's interval is open)."""
     found = {}
     for d, sweep in by_theta(out).items():
-        low, high = thresholds.onset([(theta, [b["moved"] for b in beds]) for theta, beds in sweep])
+        low, high = _onset(sweep)
         if low is not None:
             found[d] = tuple(theta for theta, _ in sweep if theta >= low and (high is None or theta < high))
     return found
 
 
 def watched_intervals(watched, short):
-    """{d_mm: (low, high)} of theta_c for an observation as long as the watch's: each theta watched on every bed
-    of its 40 t+ runs by its watch, each theta above the highest such one by its 40 t+ runs (by the rule of
-    to_watch, every bed there moved within 40 t+, the watch's first 40 t+ at a stronger flow, once the whole
-    watch ran); a theta watched on only some of its beds stands by its 40 t+ runs above that one and enters
-    neither end below it, as the thetas below the watch do."""
+    """{d_mm: (low, high)} of theta_c for an observation as long as the watch's. A theta watched on every bed of
+    its 40 t+ runs enters by its watch; each theta above the highest such one enters by its 40 t+ runs (once the
+    whole watch ran, every bed there moved within 40 t+, by the rule of to_watch). Every other theta, one
+    watched on only some of its beds among them, enters neither end."""
     held, found = by_theta(watched), {}
     for d, sweep in by_theta(short).items():
         beds_at = {theta: len(beds) for theta, beds in sweep}
@@ -146,7 +149,7 @@ def watched_intervals(watched, short):
         if whole:
             top = max(theta for theta, _ in whole)
             above = [(theta, beds) for theta, beds in sweep if theta > top]
-            found[d] = thresholds.onset([(theta, [b["moved"] for b in beds]) for theta, beds in whole + above])
+            found[d] = _onset(whole + above)
     return found
 
 
