@@ -97,7 +97,7 @@ def test_reference_runs_are_complete_clean_and_compact():
     sizes = [os.path.getsize(p) for p in glob.glob(os.path.join(paths.REFERENCE, "**", "*"), recursive=True)
              if os.path.isfile(p) and not p.endswith((".png", ".pdf"))]     # figures are regenerated, never committed
     # a guard against scenes, checkpoints or uncompressed series, with room for every declared run complete
-    # (about 49 MB as runs and the study's 0.85 MB bed scenes are stored now, the onset's 320 t+ watches at 0.25 MB
+    # (about 48 MB as runs and the study's 0.85 MB bed scenes are stored now, the onset's 320 t+ watches at 0.25 MB
     # a run among them, the paper's domain apart)
     assert max(sizes) < 5e6 and sum(sizes) < 52e6
 
