@@ -48,7 +48,20 @@ def net_crossings(x, x_start, length):
 def einstein_number(crossings, grain_volume, width, seconds, d, submerged_gravity):
     """q* = q / sqrt((s - 1) g d^3), q = crossings V / (W T) the volumetric flux per unit width (m^2/s);
     ``submerged_gravity`` = (s - 1) g."""
-    return crossings * grain_volume / (width * seconds) / np.sqrt(submerged_gravity * d ** 3)
+    return einstein_flux(crossings * grain_volume / (width * seconds), d, submerged_gravity)
+
+
+def particle_flux(vx, radius, area):
+    """The depth-integrated volumetric particle flux per unit width, q = sum_i V_i u_i / (L_x L_y) (m^2/s), of
+    spheres of radii ``radius`` and streamwise velocities ``vx`` in a periodic cell of plan area ``area``: the
+    mean over the cell of the solid volume flux integrated over the depth, as DEM bedload studies define it
+    (Maurin et al. 2015); its time mean is the crossing rate of ``net_crossings`` times a grain's volume over the width)."""
+    return float(np.sum(4.0 / 3.0 * np.pi * np.asarray(radius, dtype=float) ** 3 * np.asarray(vx, dtype=float)) / area)
+
+
+def einstein_flux(q, d, submerged_gravity):
+    """q* = q / sqrt((s - 1) g d^3) of a flux per unit width q (m^2/s); ``submerged_gravity`` = (s - 1) g."""
+    return q / np.sqrt(submerged_gravity * d ** 3)
 
 
 def top_layer_mean(z, values, surface, diameter, depth=TOP_LAYER_DEPTH):

@@ -10,7 +10,7 @@ import importlib
 import os
 
 NAMES = ("smoke", "quick", "ensemble", "table1", "paper", "readings", "sensitivity", "convergence", "contacts",
-         "settling", "shields", "onset", "cessation", "sweeps", "coupled", "surface", "penetration", "findings", "benchmarks")
+         "settling", "shields", "onset", "flux", "cessation", "decided", "sweeps", "coupled", "surface", "penetration", "findings", "benchmarks")
 
 
 def from_table(path):

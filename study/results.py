@@ -20,7 +20,8 @@ from engines import arithmetic
 from study.paths import REPO
 # Columns of a run's CSV files (units: wall units; see docs/results.md).
 TIMESERIES = ("t_plus", "vt_plus", "vt_plus_layer2", "vz_top_plus", "max_speed_plus",
-              "kinetic_energy_plus", "n_top", "ramp", "u0_plus", "decay_plus", "n_displaced", "vt_plus_mean_top", "n_crossed")
+              "kinetic_energy_plus", "n_top", "ramp", "u0_plus", "decay_plus", "n_displaced", "vt_plus_mean_top", "n_crossed",
+              "q_star")
 PROFILES = ("y_plus", "v_plus", "v_plus_mean", "u_plus", "phi")
 
 

@@ -38,3 +38,25 @@ def test_einstein_number_of_a_known_flux():
     d, g1 = 2e-4, 1.65 * 9.81
     q = 100 * np.pi * d ** 3 / 6 / (1e-3 * 1.0)
     assert measures.einstein_number(100, np.pi * d ** 3 / 6, 1e-3, 1.0, d, g1) == pytest.approx(q / np.sqrt(g1 * d ** 3))
+
+
+def test_particle_flux_of_uniform_motion_is_the_solid_fraction_times_the_speed():
+    """A layer of grains all moving at U in a cell of plan area A: q = (total grain volume / A) U."""
+    r, u, area = np.full(50, 1e-4), np.full(50, 0.02), 2e-6
+    assert measures.particle_flux(u, r, area) == pytest.approx(50 * 4 / 3 * np.pi * 1e-12 * 0.02 / area)
+    assert measures.particle_flux(-u, r, area) == -measures.particle_flux(u, r, area)
+    assert measures.particle_flux(np.zeros(50), r, area) == 0.0
+
+
+def test_particle_flux_averaged_over_time_is_the_flux_through_a_plane():
+    """Synthetic trajectories of grains of mixed sizes at constant speeds in a periodic cell (L x W): the time
+    mean of the cell-averaged flux equals the volume that crossed one plane over W T, to within one grain a
+    crossing (the count is whole)."""
+    rng = np.random.default_rng(3)
+    length, width, seconds = 1e-2, 5e-3, 40.0
+    r, u, x0 = rng.uniform(8e-5, 1.2e-4, 300), rng.exponential(2e-3, 300), rng.uniform(0, length, 300)
+    q = measures.particle_flux(u, r, length * width)
+    x = x0 + u * seconds
+    crossed_volume = np.sum(4 / 3 * np.pi * r ** 3 * (np.floor(x / length) - np.floor(x0 / length)))
+    assert crossed_volume / (width * seconds) == pytest.approx(q, rel=0.03)
+    assert measures.einstein_flux(q, 2e-4, 1.65 * 9.81) == pytest.approx(q / np.sqrt(1.65 * 9.81 * 8e-12))

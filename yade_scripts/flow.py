@@ -163,6 +163,7 @@ class Recorder:
         self.z0, self.dz = bed["bottom_m"] - case.d, PROFILE_SLICE_D * case.d
         self.n = int(np.ceil((surface + PROFILE_ABOVE_D * case.d - self.z0) / self.dz))
         self.area, self.length = bed["cell_m"][0] * bed["cell_m"][1], bed["cell_m"][0]
+        self.submerged_gravity = (case.rho_grain - case.rho_fluid) / case.rho_fluid * case.gravity
         self.rows, self.profiles = [], []
         self.start = None                  # the bed spheres' positions at t+ = 0 (for n_displaced)
         self.rebind()
@@ -197,7 +198,8 @@ class Recorder:
                measures.top_layer_mean(z, vz, self.surface, self.d) / us, speed.max() / us,
                0.5 * np.sum(mass * speed ** 2) / (mass.sum() * us ** 2), int(top.sum()), ramp,
                *slip(self.case, self.surface), displaced,
-               measures.top_layer_mean(z, vx, self.mean_top, self.d) / us, crossed)
+               measures.top_layer_mean(z, vx, self.mean_top, self.d) / us, crossed,
+               measures.einstein_flux(measures.particle_flux(vx, r, self.area), self.d, self.submerged_gravity))
         self.rows.append(row)
         if keep_profile:
             self.profiles.append(concentration.slice_average(z, r, vx, self.z0, self.dz, self.n))

@@ -1,0 +1,21 @@
+"""The runs near the threshold decided, not cut: every run below P+ = 2 whose state enters a claim (table1's,
+and the quick and ensemble studies') made again on its own bed and held to CAP_T_PLUS, so that its state is
+decided (analysis/decide.py: steady, locking, accelerating, or undecided at the cap). Over its first 30 or 60 t+
+each is, bit for bit, the committed run it continues (tests/test_decided.py); the committed run stays, so the
+first window's value stands beside the decided one. The cap was declared on 2026-12-23, before the runs."""
+from study.declare import Run, Study
+from studies import ensemble, quick, table1
+
+CAP_T_PLUS = 300.0
+BELOW_P_PLUS = 2.0          # where the first window's verdicts move with the analysis (docs/findings.md)
+
+
+def held(r):
+    """The run ``r`` on its bed, held to the cap (named with its bed set: table1 and quick share descriptions)."""
+    return Run(f"{r.bedset}_{r.description}_to{CAP_T_PLUS:g}", dict(r.params, duration_t_plus=CAP_T_PLUS))
+
+
+CUT = tuple(r for s in (quick, ensemble, table1) for r in s.RUNS if r.params["P_plus"] < BELOW_P_PLUS)
+RUNS = tuple(held(r) for r in CUT)
+STUDY = Study("decided", f"the runs below P+ = {BELOW_P_PLUS:g} of table1, quick and ensemble held to "
+              f"{CAP_T_PLUS:g} t+, each state decided", RUNS)
