@@ -2,12 +2,15 @@
 and the quick and ensemble studies') made again on its own bed and held to CAP_T_PLUS, so that its state is
 decided (analysis/decide.py: steady, locking, accelerating, or undecided at the cap). Over its first 30 or 60 t+
 each is, bit for bit, the committed run it continues (tests/test_decided.py); the committed run stays, so the
-first window's value stands beside the decided one. The cap was declared on 2026-12-23, before the runs."""
+first window's value stands beside the decided one. Beside them, the quick beds' runs far from the threshold
+(P+ >= 7), held as long, on which the test's false alarms are counted (analysis/decide.py calibration). The cap
+and both sets were declared on 2026-12-23, before the runs."""
 from study.declare import Run, Study
 from studies import ensemble, quick, table1
 
 CAP_T_PLUS = 300.0
 BELOW_P_PLUS = 2.0          # where the first window's verdicts move with the analysis (docs/findings.md)
+FAR_P_PLUS = 7.0            # where no trend is expected once the ramp ends
 
 
 def held(r):
@@ -16,6 +19,8 @@ def held(r):
 
 
 CUT = tuple(r for s in (quick, ensemble, table1) for r in s.RUNS if r.params["P_plus"] < BELOW_P_PLUS)
-RUNS = tuple(held(r) for r in CUT)
+CALIBRATION = tuple(r for s in (quick, ensemble) for r in s.RUNS if r.params["P_plus"] >= FAR_P_PLUS)
+RUNS = tuple(held(r) for r in CUT + CALIBRATION)
 STUDY = Study("decided", f"the runs below P+ = {BELOW_P_PLUS:g} of table1, quick and ensemble held to "
-              f"{CAP_T_PLUS:g} t+, each state decided", RUNS)
+              f"{CAP_T_PLUS:g} t+, each state decided; the quick beds' runs at P+ >= {FAR_P_PLUS:g} as long, to "
+              f"calibrate the test", RUNS)
