@@ -15,6 +15,8 @@ from engines import measures
 from study import runs as stored
 
 OBSERVE_T_PLUS = 40.0     # T_obs of the onset runs; the longer watch holds its theta longer
+# the criterion's count of grains through the plane, and two stricter readings of it (declared on 2026-12-23)
+COUNTS = (thresholds.MOVED_GRAINS, 5, 10)
 
 
 def run_row(run):
@@ -24,12 +26,14 @@ def run_row(run):
     observe = p["duration_t_plus"] - p["ramp_t_plus"]
     crossed = thresholds.grains_crossed(t, run.series["n_crossed"], p["ramp_t_plus"], observe)
     first = thresholds.grains_crossed(t, run.series["n_crossed"], p["ramp_t_plus"], min(observe, OBSERVE_T_PLUS))
+    last = thresholds.grains_crossed(t, run.series["n_crossed"], p["ramp_t_plus"] + max(observe - OBSERVE_T_PLUS, 0.0),
+                                     min(observe, OBSERVE_T_PLUS))
     seconds = observe * c["time_unit_s"]
     d = c["d"]
     q_star = measures.einstein_number(crossed, np.pi * d ** 3 / 6.0, run.meta["cell_m"][1], seconds, d,
                                       (c["rho_grain"] / c["rho_fluid"] - 1.0) * c["gravity"])
     return dict(name=run.name, d_mm=1e3 * d, theta=c["shields_of_u_star"], r_star=c["d_plus"], seed=p["seed"],
-                observe_t_plus=observe, observe_s=seconds, crossed=crossed, crossed_first=first,
+                observe_t_plus=observe, observe_s=seconds, crossed=crossed, crossed_first=first, crossed_last=last,
                 moved=crossed >= thresholds.MOVED_GRAINS,
                 q_star=float(q_star), steady=steady.steady(t, run.series["vt_plus"], p["ramp_t_plus"]))
 
@@ -191,6 +195,29 @@ def watch_summary(watched, short):
             f"{'; '.join(spans) if spans else 'no size watched on every bed of a theta yet'}.")
 
 
+def moved_by(out, grains, counted="crossed_first"):
+    """The rows with ``moved`` read again: ``grains`` or more crossed in their ``counted`` window."""
+    return [dict(r, moved=r[counted] >= grains) for r in out]
+
+
+def count_table(found, watched):
+    """How the onset interval moves with the reading of 'moved': the count within the first 40 t+ (COUNTS), and
+    a rate, the bed still moving at the end of its watch (the count of the criterion within its last 40 t+)."""
+    readings = {f"{k} grains or more in the first 40 t+": intervals(moved_by(found, k)) for k in COUNTS}
+    if watched:
+        rate = moved_by(watched, thresholds.MOVED_GRAINS, "crossed_last")
+        readings[f"still moving at the end of the watch ({thresholds.MOVED_GRAINS} grains or more in its last "
+                 f"{OBSERVE_T_PLUS:g} t+)"] = watched_intervals(rate, found)
+    sizes = sorted({d for i in readings.values() for d in i})
+    lines = ["| reading of 'moved' | " + " | ".join(f"d = {d:g} mm: theta_c (against Ouriemi et al. 2007)" for d in sizes)
+             + " |", "|---" * (len(sizes) + 1) + "|"]
+    for label, found_intervals in readings.items():
+        cells = [f"{shields.interval_text(*found_intervals[d])} ({shields.laminar_text(*found_intervals[d])})"
+                 if d in found_intervals else "-" for d in sizes]
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def report(declared, root, out, watched=()):
     """The onset study's blocks, and fig_onset in ``out``: the onset at T_obs = 40 t+ over ``declared``, and the
     longer watch of ``watched`` beside the same beds' 40 t+ runs."""
@@ -198,4 +225,5 @@ def report(declared, root, out, watched=()):
     long, left = rows(watched, root)
     blocks = block("onset", found, missing, markdown, lambda beds: figure(beds, long), out)
     blocks["watch"] = "\n".join(([watch_markdown(long, found)] if long else []) + stored.left_out(left)).strip()
+    blocks["counts"] = count_table(found, long) if found else "No complete run yet."
     return blocks

@@ -62,11 +62,23 @@ LAMINAR_THRESHOLDS = (
 )
 
 
-def laminar_verdict(low, high):
-    """Where a computed threshold interval [low, high] lies against each laminar threshold's band:
-    'inside' (they overlap), 'below' or 'above'; one (source, verdict) per threshold."""
+# The flux law's exponent in laminar erosion, q* ~ (theta - theta_c)^b with the half-grain offset (Lobkovsky,
+# Orpe, Molloy, Kudrolli & Rothman 2008, J. Fluid Mech. 605, 47-58, abstract): b and its stated +-.
+LOBKOVSKY_FLUX_EXPONENT = (1.75, 0.25)
+
+# A pipe-flow threshold whose abstract does not say whether its flow was laminar: shown only with that caveat.
+REGIME_NOT_STATED = (
+    ("Rice et al. (2017), Int. J. Multiphase Flow 93, 1-16", "closed horizontal pipe slurry loop, regime not stated",
+     "incipient particle motion, with hysteresis", 0.094, 0.043),
+)
+
+
+def laminar_verdict(low, high, anchors=LAMINAR_THRESHOLDS):
+    """Where a computed threshold interval [low, high] lies against each threshold's band of ``anchors``:
+    'overlaps' (they share a value; an open-ended interval overlaps too), 'below' or 'above'; one (source,
+    verdict) per threshold."""
     out = []
-    for source, _, _, theta, plus_minus in LAMINAR_THRESHOLDS:
+    for source, _, _, theta, plus_minus in anchors:
         lo, hi = theta - plus_minus, theta + plus_minus
-        out.append((source, "below" if high < lo else "above" if low > hi else "inside"))
+        out.append((source, "below" if high < lo else "above" if low > hi else "overlaps"))
     return out

@@ -5,7 +5,9 @@ each is, bit for bit, the committed run it continues (tests/test_decided.py); th
 first window's value stands beside the decided one. Beside them, the quick beds' runs far from the threshold
 (P+ >= 7), held as long, on which the test's false alarms are counted (analysis/decide.py calibration). The cap
 and both sets were declared on 2026-12-23, before the runs."""
+from analysis import held as held_runs
 from study.declare import Run, Study
+from study.runs import of_declared
 from studies import ensemble, quick, table1
 
 CAP_T_PLUS = 300.0
@@ -18,9 +20,15 @@ def held(r):
     return Run(f"{r.bedset}_{r.description}_to{CAP_T_PLUS:g}", dict(r.params, duration_t_plus=CAP_T_PLUS))
 
 
+def far_short(root):
+    """table1's 60 t+ runs far from the threshold, where the test's false alarms are counted too."""
+    return of_declared([r for r in table1.RUNS if r.params["P_plus"] >= FAR_P_PLUS], root)[0]
+
+
 CUT = tuple(r for s in (quick, ensemble, table1) for r in s.RUNS if r.params["P_plus"] < BELOW_P_PLUS)
 CALIBRATION = tuple(r for s in (quick, ensemble) for r in s.RUNS if r.params["P_plus"] >= FAR_P_PLUS)
 RUNS = tuple(held(r) for r in CUT + CALIBRATION)
 STUDY = Study("decided", f"the runs below P+ = {BELOW_P_PLUS:g} of table1, quick and ensemble held to "
               f"{CAP_T_PLUS:g} t+, each state decided; the quick beds' runs at P+ >= {FAR_P_PLUS:g} as long, to "
-              f"calibrate the test", RUNS)
+              f"calibrate the test", RUNS,
+              lambda root, out: held_runs.report(CUT + CALIBRATION, RUNS, far_short(root), root, out))

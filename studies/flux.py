@@ -3,6 +3,7 @@ below the onset study's intervals to about twice their upper end, extrapolated t
 onset study's beds and flow (coupled both ways, each bed settled at its own u*), three grain sizes, three beds a
 theta. Where the onset study already watched a theta 300 t+, its run is this study's run (run again, it gains
 the q_star column, bit for bit in the others). Grid and cap declared on 2026-12-23, before the runs."""
+from analysis import flux
 from study.declare import Run, Study
 from studies import onset
 
@@ -25,4 +26,4 @@ def flux_run(c, theta, seed, d_mm=0.0):
 RUNS = tuple(flux_run(c, theta, seed, d_mm) for (c, d_mm), thetas in GRID.items() for theta in sorted(thetas)
              for seed in SEEDS)
 STUDY = Study("flux", "the Shields threshold from the bedload flux: three grain sizes, eight thetas to twice the "
-              "onset, three beds each, 300 t+, extrapolated to zero", RUNS)
+              "onset, three beds each, 300 t+, extrapolated to zero", RUNS, lambda root, out: flux.report(RUNS, root, out))

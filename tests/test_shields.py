@@ -86,7 +86,7 @@ def test_the_study_reads_a_table_finds_each_threshold_and_draws_the_diagram(tmp_
 
 def test_a_threshold_is_judged_inside_below_or_above_the_laminar_band():
     (source, _, _, theta, pm), = reference.LAMINAR_THRESHOLDS
-    assert reference.laminar_verdict(theta - 2 * pm, theta - pm) == [(source, "inside")]     # touching counts
+    assert reference.laminar_verdict(theta - 2 * pm, theta - pm) == [(source, "overlaps")]     # touching counts
     assert reference.laminar_verdict(0.0, theta - 1.01 * pm) == [(source, "below")]
     assert reference.laminar_verdict(theta + 1.01 * pm, 1.0) == [(source, "above")]
     assert shields.laminar_text(None, 0.01) == "Ouriemi: below"                          # below the sweep's first run

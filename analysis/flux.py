@@ -1,0 +1,180 @@
+"""The Shields threshold as the laminar experiments locate it (Lobkovsky et al. 2008): the bedload flux q* of each
+bed held at a theta, then q* = a (theta - theta_c)^b with b free fitted to the resolved fluxes and extrapolated to
+zero.
+
+- A run's flux: the mean of its ``q_star`` series (engines/measures.py particle_flux) over the decision window of
+  analysis/decide.py (the last third of the run: 213-320 t+ of a 320 t+ run), its standard error from batch
+  means of five autocorrelation times, and its state by the same test: steady, locked (decided zero: a bed at
+  rest), locking, accelerating or undecided. Only steady fluxes above zero enter the fit.
+- The fit: for each theta_c below the lowest theta fitted, ln q* = ln a + b ln(theta - theta_c) by least squares;
+  theta_c minimises the residual (profile least squares, MIN_THETAS distinct thetas at least). Its interval: a
+  bootstrap over the beds (seeds) and, within each drawn bed, its thetas, as analysis/claims.py's power law.
+- The bed-height offset of Lobkovsky et al. (half a grain) changes nothing here: the coupled flow imposes its
+  stress at the lid, the same at every height above the grains, so theta does not depend on where the bed's
+  surface is put. Their theta came from the flow rate and the fluid depth, which the offset changes.
+Every criterion here was fixed on 2026-12-23, before the runs of studies/flux.py existed.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from analysis import decide, reference, shields
+from analysis.style import block, plt
+from study import runs as stored
+
+MIN_THETAS = 4            # three parameters and one degree of freedom
+BOOTSTRAP = 1000
+SEED = 20080605           # the bootstrap's generator: the same interval at every regeneration
+GRID = 400                # theta_c's profile grid, from 0 to the lowest theta fitted
+
+
+def run_flux(run):
+    """One bed at one theta: {d_mm, theta, seed, decision} of its q_star series; None without the column."""
+    if "q_star" not in run.series:
+        return None
+    c, p = run.meta["case"], run.meta["params"]
+    d = decide.decide(run.series["t_plus"], run.series["q_star"], p["ramp_t_plus"])
+    return dict(name=run.name, d_mm=1e3 * c["d"], theta=round(c["shields_of_u_star"], 6), r_star=c["d_plus"],
+                seed=p["seed"], decision=d)
+
+
+def fitted(row):
+    return row["decision"].state == "steady" and row["decision"].value > 0
+
+
+def _profile(theta, q, grid):
+    """Residual sum of squares of ln q on ln(theta - theta_c), a row per theta_c of ``grid``, and (b, ln a)."""
+    x = np.log(theta[None, :] - grid[:, None])
+    y = np.log(q)[None, :]
+    xm, ym = x.mean(axis=1, keepdims=True), y.mean(axis=1, keepdims=True)
+    b = np.sum((x - xm) * (y - ym), axis=1) / np.sum((x - xm) ** 2, axis=1)
+    log_a = ym[:, 0] - b * xm[:, 0]
+    rss = np.sum((y - log_a[:, None] - b[:, None] * x) ** 2, axis=1)
+    return rss, b, log_a
+
+
+def fit(points):
+    """(theta_c, a, b) of q* = a (theta - theta_c)^b through [(theta, q*)], q* > 0; None with fewer than
+    MIN_THETAS distinct thetas."""
+    theta, q = (np.array(v, dtype=float) for v in zip(*points)) if points else (np.array([]), np.array([]))
+    if np.unique(theta).size < MIN_THETAS:
+        return None
+    top = theta.min() * (1 - 1e-6)
+    grid = np.linspace(0.0, top, GRID)
+    rss, _, _ = _profile(theta, q, grid)
+    k = int(np.argmin(rss))
+    fine = np.linspace(grid[max(k - 1, 0)], grid[min(k + 1, GRID - 1)], 101)
+    rss, b, log_a = _profile(theta, q, fine)
+    j = int(np.argmin(rss))
+    return float(fine[j]), float(np.exp(log_a[j])), float(b[j])
+
+
+@dataclass(frozen=True)
+class Threshold:
+    theta_c: float
+    interval: tuple
+    a: float
+    b: float
+    b_interval: tuple
+    points: int
+    beds: int
+
+
+def threshold(rows):
+    """The Threshold of one grain size's flux rows, with the bootstrap over beds; None if it cannot be fitted."""
+    beds = {}
+    for r in sorted(rows, key=lambda r: (r["seed"], r["theta"])):
+        if fitted(r):
+            beds.setdefault(r["seed"], []).append((r["theta"], r["decision"].value))
+    points = [pt for b in beds.values() for pt in b]
+    best = fit(points)
+    if best is None:
+        return None
+    rng = np.random.default_rng(SEED)
+    keys = sorted(beds)
+    draws = []
+    for _ in range(BOOTSTRAP):
+        chosen = [beds[keys[k]] for k in rng.integers(len(keys), size=len(keys))]
+        found = fit([b[i] for b in chosen for i in rng.integers(len(b), size=len(b))])
+        if found is not None:
+            draws.append(found)
+    d = np.array(draws) if draws else np.full((1, 3), np.nan)
+    band = lambda k: tuple(float(x) for x in np.percentile(d[:, k], [2.5, 97.5]))   # noqa: E731
+    return Threshold(best[0], band(0), best[1], best[2], band(2), len(points), len(beds))
+
+
+def rows(declared, root):
+    """(flux rows of the declared runs that have a q_star series, the names of the rest)."""
+    done, missing = stored.of_declared(declared, root)
+    found = [f for f in map(run_flux, done) if f is not None]
+    missing += [f"{r.name} (no q_star column)" for r in done if "q_star" not in r.series]
+    return sorted(found, key=lambda r: (r["d_mm"], r["theta"], r["seed"])), missing
+
+
+def by_size(found):
+    out = {}
+    for r in found:
+        out.setdefault(r["d_mm"], []).append(r)
+    return out
+
+
+def _cell(r):
+    d = r["decision"]
+    return f"{d.value:.2g} ({d.state})" if d.state != "locked" else "0 (locked)"
+
+
+def markdown(found, missing):
+    lines = ["| d, mm | theta | beds: q* over the last third (state) |", "|---|---|---|"]
+    for d_mm, sized in by_size(found).items():
+        thetas = sorted({r["theta"] for r in sized})
+        for theta in thetas:
+            beds = [r for r in sized if r["theta"] == theta]
+            cells = "; ".join(f"seed {r['seed']}: {_cell(r)}" for r in beds)
+            lines.append(f"| {d_mm:g} | {theta:g} | {cells} |")
+    b, pm = reference.LOBKOVSKY_FLUX_EXPONENT
+    lines += ["", "theta_c from q* = a (theta - theta_c)^b, b free, over the steady fluxes above zero (95 %: bootstrap "
+              "over beds and, within them, thetas), against the laminar experiments:", "",
+              f"| d, mm | theta_c | b (Lobkovsky et al. 2008: {b:g} ± {pm:g}) | fluxes, beds | laminar experiments | "
+              "Rice et al. (2017), regime not stated |",
+              "|---|---|---|---|---|---|"]
+    for d_mm, sized in by_size(found).items():
+        law = threshold(sized)
+        if law is None:
+            lines.append(f"| {d_mm:g} | fewer than {MIN_THETAS} thetas with a steady flux | - | "
+                         f"{sum(map(fitted, sized))} | - | - |")
+            continue
+        lo, hi = law.interval
+        lines.append(f"| {d_mm:g} | {law.theta_c:.3f} ({lo:.3f}-{hi:.3f}) | {law.b:.2f} ({law.b_interval[0]:.2f}-"
+                     f"{law.b_interval[1]:.2f}) | {law.points}, {law.beds} | {shields.laminar_text(lo, hi)} | "
+                     f"{reference.laminar_verdict(lo, hi, reference.REGIME_NOT_STATED)[0][1]} |")
+    lines += stored.left_out(missing)
+    return "\n".join(lines) + "\n"
+
+
+def figure(found):
+    """q* against theta for each size (open: a bed at rest, drawn at the axis' floor), with its fit."""
+    fig, ax = plt.subplots(figsize=(4.2, 3.4))
+    floor = 1e-6
+    for d_mm, sized in by_size(found).items():
+        colour, marker = shields.size_style(d_mm)
+        ok = [r for r in sized if fitted(r)]
+        rest = [r for r in sized if not fitted(r)]
+        ax.plot([r["theta"] for r in ok], [r["decision"].value for r in ok], marker, color=colour, ms=4,
+                label=f"d = {d_mm:g} mm")
+        ax.plot([r["theta"] for r in rest], [floor] * len(rest), marker, color=colour, mfc="none", ms=4)
+        law = threshold(sized)
+        if law is not None:
+            theta = np.linspace(law.theta_c * 1.001, max(r["theta"] for r in sized), 100)
+            ax.plot(theta, law.a * (theta - law.theta_c) ** law.b, "-", color=colour, lw=0.8,
+                    label=f"fit, theta_c = {law.theta_c:.3f}")
+    ax.set_yscale("log")
+    ax.set_xlabel("$\\theta$")
+    ax.set_ylabel("$q^*$ (open: at rest)")
+    ax.legend(fontsize=5)
+    fig.tight_layout()
+    return fig
+
+
+def report(declared, root, out):
+    found, missing = rows(declared, root)
+    return block("flux", found, missing, markdown, figure, out)

@@ -1,0 +1,123 @@
+"""The decided study's report: each run held to its cap beside the committed run it continues (the first window's
+value and state, by the 10 % rule of analysis/steady.py and by the test of analysis/decide.py, against the held
+run's), and the test's calibration: its false alarms on the runs far from the threshold, its power on drifts
+added to their own noise, beside the 10 % rule's."""
+import numpy as np
+
+from analysis import decide, steady
+from analysis.style import block, plt
+from study import runs as stored
+from study.paths import run_folder
+
+LATE_WINDOWS = ((100.0, 200.0), (200.0, 300.0))   # a held run's windows once its flow has long developed
+
+
+def pairs(cut, held, root):
+    """[(cut Run or None, held Run or None, the held run's declared name)] of declared Runs in matching order."""
+    load = lambda r: stored.load_run(run_folder(root, r.bedset, r.description))[0]   # noqa: E731
+    return [(load(c), load(h), h.description) for c, h in zip(cut, held)]
+
+
+def decision(run, window=decide.DEFAULT_WINDOW):
+    t, v = run.series["t_plus"], run.series["vt_plus"]
+    return decide.decide(t, v, run.meta["params"]["ramp_t_plus"], window)
+
+
+def old_state(run):
+    return steady.steady(run.series["t_plus"], run.series["vt_plus"], run.meta["params"]["ramp_t_plus"]).state
+
+
+def same_start(cut, held):
+    """Whether the held run's samples up to the cut run's end equal the cut run's, bit for bit, in every column
+    the cut run has."""
+    n = cut.series["t_plus"].size
+    return all(np.array_equal(cut.series[k], held.series[k][:n], equal_nan=True) for k in cut.series)
+
+
+def _value(d):
+    return f"{d.value:.3g} ± {d.stderr:.2g}" if np.isfinite(d.stderr) else f"{d.value:.3g}"
+
+
+def states_table(found):
+    lines = ["| run | P+ | first window: v_t+, 10 % rule, test | held to | held: v_t+ (last third), state | decay, t+ |"
+             " same bits |", "|---|---|---|---|---|---|---|"]
+    for cut, held, _ in found:
+        first, last = decision(cut), decision(held)
+        decay = f"{last.decay_t_plus:.3g}" if np.isfinite(last.decay_t_plus) else "-"
+        lines.append(f"| {held.name} | {held.p_plus:g} | {_value(first)}, {old_state(cut)}, {first.state} | "
+                     f"{held.series['t_plus'][-1]:g} | {_value(last)}, {last.state} | {decay} | "
+                     f"{'yes' if same_start(cut, held) else 'NO'} |")
+    return "\n".join(lines)
+
+
+def old_flags(t, v):
+    """Whether the 10 % rule (analysis/steady.py) calls the window (t, v) drifting, were it resolved."""
+    change, sigma = steady.drift(v, float(np.mean(v)))
+    return abs(change) > steady.DRIFT_TOLERANCE and abs(sigma) > steady.DRIFT_SIGMA
+
+
+def late_windows(runs):
+    """(t, v) of the held runs' LATE_WINDOWS."""
+    out = []
+    for r in runs:
+        t, v = r.series["t_plus"], r.series["vt_plus"]
+        out += [(t[(t >= a) & (t <= b)], v[(t >= a) & (t <= b)]) for a, b in LATE_WINDOWS if t[-1] >= b]
+    return out
+
+
+def calibration_rows(sets):
+    """Rows of the false-alarm table: {label: [(t, v)]} -> its tested windows, the test's flags and rate (95 %),
+    its z-scores' spread, and the 10 % rule's flags on the same windows."""
+    lines = ["| windows without a trend | windows | tested (4 batches or more) | test flags at 5 % | rate (95 %) |"
+             " z spread (1 if calibrated) | 10 % rule flags |", "|---|---|---|---|---|---|---|"]
+    for label, series in sets.items():
+        tested, flagged, spread = decide.false_alarms(series)
+        lo, hi = decide.binomial_interval(flagged, tested) if tested else (np.nan, np.nan)
+        rate = f"{flagged / tested:.2f} ({lo:.2f}-{hi:.2f})" if tested else "-"
+        old = sum(old_flags(t, v) for t, v in series)
+        lines.append(f"| {label} | {len(series)} | {tested} | {flagged} | {rate} | {spread:.2f} | {old} of {len(series)} |")
+    return "\n".join(lines)
+
+
+def power_rows(series):
+    lines = ["| drift added across the window (of its mean) | test finds it | 10 % rule finds it |", "|---|---|---|"]
+    for drift in decide.DRIFTS:
+        tilted = [(t, v + drift * np.mean(v) * (t - t[0]) / (t[-1] - t[0])) for t, v in series]
+        old = np.mean([old_flags(t, v) for t, v in tilted])
+        lines.append(f"| {100 * drift:g} % | {decide.power(series, drift):.2f} | {old:.2f} |")
+    return "\n".join(lines)
+
+
+def calibration(short_far, held_far):
+    """The calibration block: false alarms on the 60 t+ runs far from the threshold (their decision windows) and
+    on the held ones' late windows; power on drifts added to the windows that can be tested."""
+    sets = {"60 t+ runs on the study beds, P+ >= 7, last third": [decide.windows_of(r) for r in short_far],
+            "held quick runs, P+ >= 7, 100-200 and 200-300 t+": late_windows(held_far)}
+    testable = [w for ws in sets.values() for w in ws if decide.trend(*w).batches >= decide.MIN_BATCHES]
+    return "\n\n".join([calibration_rows(sets), f"Power, on the {len(testable)} testable windows above with a linear "
+                        "drift added to their own samples:", power_rows(testable)])
+
+
+def figure(found):
+    """v_t+ of each held run against t+, its first window's end marked."""
+    fig, ax = plt.subplots(figsize=(6.0, 3.6))
+    for cut, held, _ in found:
+        ax.plot(held.series["t_plus"], np.abs(held.series["vt_plus"]), lw=0.6, label=f"{held.name} ({decision(held).state})")
+        ax.axvline(cut.series["t_plus"][-1], color="0.6", lw=0.4, ls=":")
+    ax.set_yscale("log")
+    ax.set_xlabel("t+")
+    ax.set_ylabel("|v_t+| (dotted: the first run's end)")
+    ax.legend(fontsize=5, loc="lower left")
+    fig.tight_layout()
+    return fig
+
+
+def report(cut, held, far_short, root, out):
+    """{block: markdown} of the decided study: the held runs beside their first windows, and the calibration."""
+    every = pairs(cut, held, root)
+    found = [(c, h, n) for c, h, n in every if c is not None and h is not None]
+    missing = [n for c, h, n in every if h is None]
+    far_held = [h for c, h, _ in found if h.p_plus >= 7]
+    blocks = block("held", found, missing, lambda f, m: states_table(f) + "".join(stored.left_out(m)), figure, out)
+    blocks["calibration"] = calibration(decide.far_from_threshold(far_short), far_held)
+    return blocks

@@ -1,0 +1,46 @@
+"""The flux threshold (analysis/flux.py) on synthetic fluxes of known theta_c."""
+import numpy as np
+import pytest
+
+from analysis import decide, flux
+
+
+def flux_rows(theta_c, a, b, thetas, seeds, noise, rng, locked_below=None):
+    """Rows as analysis/flux.py makes them from runs, each bed's flux q* = a (theta - theta_c)^b times a
+    lognormal bed-to-bed factor, steady; a bed at or below theta_c is locked."""
+    out = []
+    for seed in seeds:
+        bed = np.exp(rng.normal(0, noise))
+        for theta in thetas:
+            q = a * (theta - theta_c) ** b * bed * np.exp(rng.normal(0, noise / 2)) if theta > theta_c else 0.0
+            trend = decide.Trend(q, 0.01 * q, 0.0, 1.0, 1.0, 10, 100.0)
+            out.append(dict(name=f"t{theta}_s{seed}", d_mm=0.2, theta=theta, r_star=2.0, seed=seed,
+                            decision=decide.Decision("steady" if q > 0 else "locked", trend, 0.0, 200.0, 300.0)))
+    return out
+
+
+def test_the_fit_through_exact_fluxes_returns_their_threshold_and_exponent():
+    thetas = np.array([0.08, 0.1, 0.12, 0.14, 0.16])
+    found = flux.fit(list(zip(thetas, 3.0 * (thetas - 0.065) ** 1.5)))
+    assert found == pytest.approx((0.065, 3.0, 1.5), rel=1e-3)
+
+
+def test_a_threshold_from_noisy_beds_carries_the_true_value_in_its_interval():
+    rng = np.random.default_rng(7)
+    rows = flux_rows(0.07, 2.0, 1.5, (0.05, 0.06, 0.08, 0.1, 0.12, 0.14, 0.16), (1, 2, 3), 0.15, rng)
+    law = flux.threshold(rows)
+    assert law.interval[0] <= 0.07 <= law.interval[1]
+    assert law.interval[1] - law.interval[0] < 0.04
+    assert law.points == 15 and law.beds == 3          # the locked beds at 0.05 and 0.06 enter no fit
+
+
+def test_fewer_than_four_thetas_with_a_flux_give_no_threshold():
+    rng = np.random.default_rng(8)
+    assert flux.threshold(flux_rows(0.07, 2.0, 1.5, (0.06, 0.08, 0.1, 0.12), (1, 2), 0.1, rng)) is None
+
+
+def test_the_threshold_is_below_every_theta_it_is_fitted_to():
+    rng = np.random.default_rng(9)
+    rows = flux_rows(0.0, 1.0, 1.0, (0.1, 0.12, 0.14, 0.16), (1, 2, 3), 0.05, rng)
+    law = flux.threshold(rows)
+    assert 0.0 <= law.theta_c < 0.1
