@@ -12,7 +12,7 @@ the table.
 import numpy as np
 
 from analysis import onset, shields, steady, thresholds
-from analysis.style import block, plt
+from analysis.style import block, styled, subplots
 from engines import profile
 from study import runs as stored
 
@@ -83,10 +83,11 @@ def markdown(out, missing, onset_rows=()):
     return "\n".join(lines) + "\n"
 
 
+@styled
 def figure(out):
     """Grains crossed over each step's observation window against the step's theta, one line a bed (a colour
     a size, a marker a bed), the criterion's level dashed: the staircase each bed came down."""
-    fig, ax = plt.subplots(figsize=(4.2, 3.2))
+    fig, ax = subplots(figsize=(4.2, 3.2))
     for r in out:
         theta, n = np.array([step[:2] for step in r["steps"]]).T
         colour = shields.size_style(r["d_mm"])[0]

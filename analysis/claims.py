@@ -6,12 +6,13 @@ P+, a bootstrap over beds and, within them, runs for a fit.
 A measure reads the runs through an ``Ordinate``: Fig. 4's v_t+ (Eq. 8) or v_t+/u0+, the top layer
 measured from the surface the fluid uses or from the mean top.
 """
-from dataclasses import dataclass
+import functools
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import stats
 
-from analysis import profiles, reference, steady
+from analysis import choices, profiles, reference
 from engines.units import TABLE1
 
 READ_OFF = 1.5             # a value read off a log axis agrees within this factor
@@ -26,9 +27,11 @@ AGREES, DIFFERS, UNDECIDED, NOT_TESTABLE = "agrees", "differs", "undecided", "no
 @dataclass(frozen=True)
 class Ordinate:
     """How a run's top-layer velocity is read: ``per_slip`` divides by u0+ (Fig. 5's normalisation),
-    ``window`` names the surface the top layer is measured from ('fluid': the run's own; 'mean_top')."""
+    ``window`` names the surface the top layer is measured from ('fluid': the run's own; 'mean_top'), and
+    ``chosen`` the analysis choices of analysis/choices.py (its steadiness rule, window, floors)."""
     per_slip: bool = False
     window: str = "fluid"
+    chosen: choices.Choices = choices.DEFAULT
 
     def label(self):
         parts = (["v/u0"] if self.per_slip else []) + (["window from the mean top"] if self.window == "mean_top" else [])
@@ -40,12 +43,12 @@ class Ordinate:
         return "vt_plus_mean_top" if self.window == "mean_top" else "vt_plus"
 
     def steady(self, run):
-        """The steady state of the run's top layer read this way (analysis/steady.py)."""
+        """The steady state of the run's top layer read this way (analysis/choices.py read)."""
         column = self.column
         if column not in run.series:
             raise KeyError(f"{run.name} has no {column} column (run before it was recorded)")
         v = run.series[column] / (slip(run) if self.per_slip else 1.0)
-        return steady.steady(run.series["t_plus"], v, run.meta["params"]["ramp_t_plus"])
+        return choices.read(run.series["t_plus"], v, run.meta["params"]["ramp_t_plus"], self.chosen)
 
 
 def slip(run):
@@ -113,9 +116,11 @@ def fit_points(runs, ordinate, below=reference.FIT_BELOW_P_PLUS):
 
 
 def _line(points):
+    """(n, C, C of n = 3) of the least-squares line ln v = ln C + n ln P+ through [(P+, v)]."""
     p, v = np.log(np.array(points).T)
-    n, log_c = np.polyfit(p, v, 1)
-    return n, np.exp(log_c), float(np.exp(np.mean(v - 3.0 * p)))
+    dp = p - p.mean()
+    n = float(np.dot(dp, v - v.mean()) / np.dot(dp, dp))
+    return n, float(np.exp(v.mean() - n * p.mean())), float(np.exp(np.mean(v - 3.0 * p)))
 
 
 @dataclass(frozen=True)
@@ -142,7 +147,15 @@ def power_law(runs, ordinate, below=reference.FIT_BELOW_P_PLUS):
     """v = C P+^n over the steady resolved runs below P+ = 10, with a bootstrap over beds and, within
     each drawn bed, its runs; None if fewer than two distinct P+ remain."""
     beds, drifting = fit_points(runs, ordinate, below)
-    beds = {k: sorted(b) for k, b in beds.items()}      # the same draws whatever order the runs come in
+    law = _bootstrapped(tuple((k, tuple(sorted(b))) for k, b in sorted(beds.items())))
+    return None if law is None else replace(law, drifting=drifting)
+
+
+@functools.lru_cache(maxsize=256)
+def _bootstrapped(beds):
+    """The Fit of ((seed, ((P+, v), ...)), ...), sorted (the same draws whatever order the runs come in);
+    cached: the analysis choices often leave a reading's points as they were."""
+    beds = dict(beds)
     points = [pt for b in beds.values() for pt in b]
     if len({p for p, _ in points}) < 2:
         return None
@@ -157,7 +170,7 @@ def power_law(runs, ordinate, below=reference.FIT_BELOW_P_PLUS):
             draws.append(_line(sample))
     d = np.array(draws)
     n_band, c3_band = (tuple(float(x) for x in np.percentile(d[:, k], [2.5, 97.5])) for k in (0, 2))
-    return Fit(float(n), n_band, float(c), float(c3), c3_band, len(points), drifting)
+    return Fit(float(n), n_band, float(c), float(c3), c3_band, len(points), 0)
 
 
 def exponent(law):
@@ -188,11 +201,18 @@ def fall_off(runs, ordinate, law, p_plus=14.2):
 
 
 def switch(runs, ordinate, falls=reference.THRESHOLD_P_PLUS[0], rises=reference.THRESHOLD_P_PLUS[1]):
-    """Fig. 3's trend: falling at 1.4 and rising at 3.6 on at least two of three beds."""
+    """Fig. 3's trend: falling at 1.4 and rising at 3.6 on at least two thirds of the beds, over the beds whose
+    two runs are decided (steady or locked; two beds at least), or over every bed where the choices count every
+    run."""
     low, high = at_p_plus(runs, ordinate, falls), at_p_plus(runs, ordinate, rises)
     beds = sorted(set(low) & set(high))
     if not beds:
         return Claim("no bed with both runs", UNDECIDED)
+    if ordinate.chosen.switch_decided:
+        decided = [b for b in beds if "drifting" not in (low[b].state, high[b].state)]
+        if len(decided) < 2:
+            return Claim(f"{len(decided)} of {bed_count(len(beds))} with both runs decided", UNDECIDED)
+        beds = decided
     ok = [low[b].trend == "falling" and high[b].trend == "rising" for b in beds]
     text = "; ".join(f"seed {b}: {low[b].trend} at {falls:g}, {high[b].trend} at {rises:g}" for b in beds)
     return Claim(text, AGREES if 3 * sum(ok) >= 2 * len(ok) else DIFFERS)
@@ -200,13 +220,17 @@ def switch(runs, ordinate, falls=reference.THRESHOLD_P_PLUS[0], rises=reference.
 
 def decades(runs, ordinate):
     """log10 of the largest over the smallest steady resolved value (the mean over a P+'s resolved beds), and
-    where the least lies: a P+ where one bed creeps and the others rest enters with the creeping bed alone."""
+    where the least lies: a P+ where one bed creeps and the others rest enters with the creeping bed alone.
+    With the floor at the settling residual every run counts, its value floored at its settling residual."""
     by_p, beds = {}, {}
+    floored = ordinate.chosen.floor == "settling residual"
     for r in runs:
         key = (r.case, r.p_plus)
         beds[key] = beds.get(key, 0) + 1
         s = ordinate.steady(r)
-        if s.state == "steady":
+        if floored and np.isfinite(s.value):
+            by_p.setdefault(key, []).append(max(s.value, s.initial))
+        elif s.state == "steady":
             by_p.setdefault(key, []).append(s.value)
     if len(by_p) < 2:
         return Claim("fewer than two steady resolved P+", UNDECIDED), 0.0
@@ -261,17 +285,19 @@ def scatter_by_bed(runs, ordinate, p_plus=reference.GYR_SCHMID_P_PLUS):
             if len(cases) == len(TABLE1) and all(s.state == "steady" for s in cases.values())}
 
 
-def break_fraction(run):
-    """Where a run's ln v against depth changes slope, as a fraction of its bed's depth (nan without a profile)."""
+def break_fraction(run, floor=0.0):
+    """Where a run's ln v against depth changes slope, as a fraction of its bed's depth, over the slices whose
+    v/u0 exceeds ``floor`` (nan without a profile or with fewer than six such slices)."""
     try:
-        return profiles.slope_change(*profiles.normalized(run))[1]
+        return profiles.slope_change(*profiles.normalized(run), floor)[1]
     except ValueError:
         return np.nan
 
 
-def slope_break(runs, p_plus=reference.GYR_SCHMID_P_PLUS):
-    """Fig. 5: the break of ln v against depth, as a fraction of the bed's depth, over the beds."""
-    fractions = [f for f in (break_fraction(r) for r in runs if r.p_plus == p_plus) if not np.isnan(f)]
+def slope_break(runs, p_plus=reference.GYR_SCHMID_P_PLUS, floor=0.0):
+    """Fig. 5: the break of ln v against depth, as a fraction of the bed's depth, over the beds (the slices
+    above ``floor`` of u0)."""
+    fractions = [f for f in (break_fraction(r, floor) for r in runs if r.p_plus == p_plus) if not np.isnan(f)]
     if not fractions:
         return Claim("no profile", UNDECIDED)
     mean, low, high = t_interval(fractions)
@@ -310,5 +336,6 @@ def judge(runs, ordinate, cross_case=(), deep=()):
     law = power_law(runs, ordinate)
     span_claim, span = decades(runs, ordinate)
     return [value_at(runs, ordinate), exponent(law), coefficient(law), fall_off(runs, ordinate, law),
-            collapse(cross_case, ordinate, span), switch(runs, ordinate), span_claim, slope_break(runs),
+            collapse(cross_case, ordinate, span), switch(runs, ordinate), span_claim,
+            slope_break(runs, floor=ordinate.chosen.profile_floor),
             stop_height(deep or runs)]

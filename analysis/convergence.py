@@ -25,7 +25,7 @@ from scipy import stats
 
 from analysis import figures, reference
 from study import setups
-from analysis.style import plt, save
+from analysis.style import save, styled, subplots
 
 LADDERS = (("settled with the real contacts", ("quick", "cell20", "cell40real")),
            ("pre-settled soft (K = 10)", ("quicksoft", "cell20soft", "cell40", "cell80")))
@@ -210,11 +210,12 @@ def study(runs, p_values, d_plus):
     return text, cells, depths
 
 
+@styled
 def figure(cells, depths, d_plus):
     """A row per P+: steady v_t+ (2 sigma bars) against A^(-1/2) per ladder with its fit C1, and
     against bed depth; linear axes, each row its own scale."""
     p_values = sorted({c[0] for c in cells} | {d[0] for d in depths})
-    fig, axes = plt.subplots(len(p_values), 2, figsize=(7.2, 2.6 * len(p_values)), squeeze=False)
+    fig, axes = subplots(len(p_values), 2, figsize=(7.2, 2.6 * len(p_values)), squeeze=False)
     for (by_area, by_depth), p_plus in zip(axes, p_values):
         for _, k, title, pts, result in (c for c in cells if c[0] == p_plus):
             areas = np.array([x[0] for x in pts])

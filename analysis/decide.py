@@ -4,7 +4,7 @@ A run's top-layer velocity v(t) is correlated over about a wall time unit and, o
 several (tau_int = 2.9 t+ over 100-200 t+ of the quick bed of seed 1 at P+ = 3.6, a 200 t+ sweeps run), and
 tau_int estimated on a short window comes out too short (0.5 t+ on 10 t+ windows of that run). So the trend is
 tested on batch means (Flyvbjerg & Petersen 1989's blocking) whose batches are long against the correlation:
-over a decision window (WINDOWS; the default is analysis/steady.py's, the last third of the run, never before
+over a decision window (analysis/steady.py's WINDOWS; by default the last third of the run, never before
 the ramp ends), batches of max(BATCH_TAU tau_int, BATCH_MIN_T_PLUS), tau_int by Sokal's automatic window
 (Madras & Sokal 1988: tau(M) = 1 + 2 sum_{k=1..M} rho_k at the smallest M >= SOKAL_C tau(M)) on the residuals
 about a parabola (a trend, straight or bending, would lengthen it). The batch means' least-squares slope is tested two-sided at
@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from analysis.steady import RESOLVED_SIGMA, settling_residual
+from analysis.steady import DEFAULT_WINDOW, RESOLVED_SIGMA, settling_residual, window_start
 
 SOKAL_C = 5.0
 BATCH_TAU = 5.0
@@ -33,11 +33,6 @@ BATCH_MIN_T_PLUS = 5.0
 MIN_BATCHES = 4
 ALPHA = 0.05
 STATES = ("steady", "locked", "locking", "accelerating", "undecided")
-# the windows a careful reader could average over: (name, its rule for the window's start)
-WINDOWS = {"last third": lambda end, ramp: max(ramp, 2.0 * end / 3.0),
-           "last half": lambda end, ramp: max(ramp, end / 2.0),
-           "after t+ = 40": lambda end, ramp: max(ramp, 40.0)}
-DEFAULT_WINDOW = "last third"
 
 
 def autocorrelation_time(x):
@@ -123,12 +118,6 @@ class Decision:
     @property
     def stderr(self):
         return self.trend.mean_stderr
-
-
-def window_start(t, ramp_t_plus, window=DEFAULT_WINDOW):
-    if window not in WINDOWS:
-        raise ValueError(f"window: {window!r} not allowed (allowed: {', '.join(WINDOWS)})")
-    return WINDOWS[window](float(t[-1]), float(ramp_t_plus))
 
 
 def decay_time(t, v, ramp_t_plus, floor):

@@ -2,7 +2,7 @@
 import numpy as np
 from matplotlib import ticker
 
-from analysis.style import plt
+from analysis.style import styled, subplots
 from analysis import claims, profiles, reference, steady
 from engines.units import TABLE1
 
@@ -25,9 +25,10 @@ def steady_of(run):
     return steady.steady(run.series["t_plus"], run.series["vt_plus"], run.meta["params"]["ramp_t_plus"])
 
 
+@styled
 def fig3(runs, case=5):
     """Top-layer velocity against t+ for one case; dashed: falls below its initial value."""
-    fig, ax = plt.subplots(figsize=(4.2, 3.4))
+    fig, ax = subplots(figsize=(4.2, 3.4))
     for k, run in enumerate(r for r in first_bed(runs) if r.case == case):
         s = steady_of(run)
         t, v = run.series["t_plus"], np.abs(run.series["vt_plus"])
@@ -51,12 +52,13 @@ def by_point(runs, case):
     return dict(sorted(points.items()))
 
 
+@styled
 def fig4(runs):
     """Steady v_t+ against P+ per case: the mean over beds, bars = bed-to-bed spread (one bed:
     the spread in the window); the power law is the claims' fit (claims.power_law) to every bed's steady
     resolved run below P+ = 10, its interval a bootstrap over beds and runs, as the tables give it; a run
     whose window still drifts is drawn apart and left out of the fit."""
-    fig, ax = plt.subplots(figsize=(4.2, 3.6))
+    fig, ax = subplots(figsize=(4.2, 3.6))
     for case in sorted({r.case for r in runs}):
         points = by_point(runs, case)
         p = np.array(list(points))
@@ -73,22 +75,25 @@ def fig4(runs):
         locked = ~ok & ~drifting
         ax.plot(p[locked], bound[locked], "o", mfc="none", color=line[0].get_color(), ms=5)
         ax.plot(p[drifting], v[drifting], "s", mfc="none", color=line[0].get_color(), ms=5)
-    ax.plot([], [], "o", mfc="none", color="0.3", label="no resolved motion: upper bound")
-    ax.plot([], [], "s", mfc="none", color="0.3", label="still drifting: left out of the fit")
+    states = {s.state for r in runs for s in [steady_of(r)]}
+    if states - {"steady", "drifting"}:      # a legend entry only for a kind of point the figure draws
+        ax.plot([], [], "o", mfc="none", color="0.3", label="no resolved motion: upper bound")
+    if "drifting" in states:
+        ax.plot([], [], "s", mfc="none", color="0.3", label="still drifting: left out of the fit")
     grid = np.geomspace(0.15, 30, 100)
     below = grid < reference.FIT_BELOW_P_PLUS
     law = claims.power_law(runs, claims.Ordinate())       # the claims' fit: a bootstrap over beds and runs
     if law is not None:
         ax.loglog(grid[below], law(grid[below]), "k-", lw=1,
-                  label=f"fit $P_+<10$: n = {law.n:.2f} [{law.n_interval[0]:.2f}, {law.n_interval[1]:.2f}],"
-                        f" C = {law.c:.2g}")
+                  label=f"fit $P_+<10$: $v_{{t,+}}$ = {law.c:.2g} $P_+^{{n}}$, n = {law.n:.2f} "
+                        f"[{law.n_interval[0]:.2f}, {law.n_interval[1]:.2f}]")
     else:
         ax.plot([], [], " ", label="no fit: fewer than two steady resolved P+ below 10")
     ax.loglog(grid, reference.C_IMPLIED * grid ** reference.EXPONENT, ":", color="0.4", lw=1,
-              label=r"paper: $C P_+^3$, 0.25 at $P_+$ = 3.6")
+              label=f"paper: {reference.C_IMPLIED:.2g} $P_+^3$ (0.25 at $P_+$ = 3.6)")
     ax.set_xlabel("$P_+$, penetration depth (wall units)")
-    ax.set_ylabel(r"steady $v_{t,+}$ (bars: bed-to-bed spread)" if len(runs) > len(first_bed(runs))
-                  else r"steady $v_{t,+}$ (bars: spread in the window)")
+    ax.set_ylabel(r"steady $v_{t,+}$" + ("\n(bars: bed-to-bed spread)" if len(runs) > len(first_bed(runs))
+                                          else "\n(bars: spread in the window)"))
     fig.legend(loc="lower center", ncol=2, fontsize=6, frameon=False)
     fig.tight_layout(rect=(0, 0.17, 1, 1))
     return fig
@@ -100,9 +105,10 @@ def nearest(runs, case, p_plus):
     return min(mine, key=lambda r: abs(np.log(r.p_plus / p_plus))) if mine else None
 
 
+@styled
 def fig5(runs, p_plus=reference.GYR_SCHMID_P_PLUS):
     """Normalised in-bed profiles at P+ closest to 3.6 per case, with the slope change marked."""
-    fig, ax = plt.subplots(figsize=(4.2, 3.2))
+    fig, ax = subplots(figsize=(4.2, 3.2))
     for case in sorted({r.case for r in runs}):
         run = nearest(runs, case, p_plus)
         h, v = profiles.normalized(run)
@@ -122,9 +128,10 @@ def fig5(runs, p_plus=reference.GYR_SCHMID_P_PLUS):
     return fig
 
 
+@styled
 def fig6(runs, case=5, p_values=(1.4, 3.6)):
     """Particle (dashed) and fluid (solid) velocity profiles, one panel per P+."""
-    fig, axes = plt.subplots(1, len(p_values), figsize=(5.6, 3.0), sharey=True)
+    fig, axes = subplots(1, len(p_values), figsize=(5.6, 3.0), sharey=True)
     for ax, p, label in zip(np.atleast_1d(axes), p_values, "AB"):
         run = nearest(runs, case, p)
         if run is None:
@@ -143,10 +150,11 @@ def fig6(runs, case=5, p_values=(1.4, 3.6)):
     return fig
 
 
+@styled
 def fig7(runs):
     """Beyond the paper: the cross-case collapse, v_t+ / u0+ (u0+ = P+ under Eq. 9) against P/d
     (= P+ / d+), every case's resolved runs; the mean over beds, bars = bed-to-bed spread."""
-    fig, ax = plt.subplots(figsize=(4.2, 3.2))
+    fig, ax = subplots(figsize=(4.2, 3.2))
     for case in sorted({r.case for r in runs}):
         d_plus = next(r for r in runs if r.case == case).meta["case"]["d_plus"]
         points = {p: st for p, st in by_point(runs, case).items() if all(s.state == "steady" for s in st)}

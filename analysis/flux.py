@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis import decide, reference, shields
-from analysis.style import block, plt
+from analysis.style import block, styled, subplots
 from study import runs as stored
 
 MIN_THETAS = 4            # three parameters and one degree of freedom
@@ -151,9 +151,20 @@ def markdown(found, missing):
     return "\n".join(lines) + "\n"
 
 
+@styled
+def for_diagram(found):
+    """[(d_mm, R*, theta_c, interval)] of each size whose threshold can be fitted, for the Shields diagram."""
+    out = []
+    for d_mm, sized in by_size(found).items():
+        law = threshold(sized)
+        if law is not None:
+            out.append((d_mm, float(np.mean([r["r_star"] for r in sized])), law.theta_c, law.interval))
+    return out
+
+
 def figure(found):
     """q* against theta for each size (open: a bed at rest, drawn at the axis' floor), with its fit."""
-    fig, ax = plt.subplots(figsize=(4.2, 3.4))
+    fig, ax = subplots(figsize=(4.2, 3.4))
     floor = 1e-6
     for d_mm, sized in by_size(found).items():
         colour, marker = shields.size_style(d_mm)

@@ -5,7 +5,7 @@ added to their own noise, beside the 10 % rule's."""
 import numpy as np
 
 from analysis import decide, steady
-from analysis.style import block, plt
+from analysis.style import block, styled, subplots
 from study import runs as stored
 from study.paths import run_folder
 
@@ -98,9 +98,10 @@ def calibration(short_far, held_far):
                         "drift added to their own samples:", power_rows(testable)])
 
 
+@styled
 def figure(found):
     """v_t+ of each held run against t+, its first window's end marked."""
-    fig, ax = plt.subplots(figsize=(6.0, 3.6))
+    fig, ax = subplots(figsize=(6.0, 3.6))
     for cut, held, _ in found:
         ax.plot(held.series["t_plus"], np.abs(held.series["vt_plus"]), lw=0.6, label=f"{held.name} ({decision(held).state})")
         ax.axvline(cut.series["t_plus"][-1], color="0.6", lw=0.4, ls=":")

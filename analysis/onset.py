@@ -10,7 +10,7 @@ which every bed did (thresholds.onset): the interval carries the bed-to-bed spre
 import numpy as np
 
 from analysis import reference, shields, steady, thresholds
-from analysis.style import block, plt
+from analysis.style import block, styled, subplots
 from engines import measures
 from study import runs as stored
 
@@ -97,11 +97,12 @@ def _interval_bar(ax, d, low, high, colour, shift, label, dashed=False):
         bar.lines[2][0].set_linestyle("--")
 
 
+@styled
 def figure(out, watched=()):
     """The Shields diagram: each theta of each size with the share of its beds set moving (filled: every
     bed, half-filled: some, open: none) and the onset interval (bar), the interval over the longer watch of
     ``watched`` beside it (dashed), the laminar band and the turbulent curves."""
-    fig, ax = plt.subplots(figsize=(4.2, 3.6))
+    fig, ax = subplots(figsize=(4.2, 3.6))
     shields.curves(ax)
     longer = watched_intervals(watched, out) if watched else {}
     for (d, sweep), (low, high) in zip(by_theta(out).items(), intervals(out).values()):

@@ -11,7 +11,7 @@ import os
 
 import numpy as np
 
-from analysis.style import plt, save
+from analysis.style import save, styled, subplots
 from analysis import reference
 from study import results
 from engines import brinkman, profile
@@ -56,9 +56,10 @@ def table(root):
     return "\n".join(lines) + "\n"
 
 
+@styled
 def figure(path):
     bed = results.read_json(path)
-    fig, ax = plt.subplots(figsize=(4.2, 3.2))
+    fig, ax = subplots(figsize=(4.2, 3.2))
     h_max = bed["bed_depth_plus"]["max"]
     for law, style in (("drag", "-"), ("carman_kozeny", "--")):
         z, u, p_eff = solve_bed(bed, law)

@@ -22,18 +22,18 @@ def normalized(run, column="v_plus_mean"):
     return h[keep], v[keep]
 
 
-def slope_change(height, v):
+def slope_change(height, v, floor=0.0):
     """Breakpoint of a two-segment straight-line fit of ln v against height.
 
-    Uses slices with v > 0; returns (height of the break, depth below the surface as a
+    Uses slices with v > ``floor`` (0: every slice that moves forward); returns (height of the break, depth below the surface as a
     fraction of the bed, upper slope, lower slope), the break chosen to minimise the total
     squared residual with at least three slices on each side."""
-    keep = v > 0
+    keep = v > floor
     h, y = height[keep], np.log(v[keep])
     order = np.argsort(h)
     h, y = h[order], y[order]
     if h.size < 6:
-        raise ValueError(f"slope change: {h.size} slices with v > 0; need at least 6")
+        raise ValueError(f"slope change: {h.size} slices with v > {floor:g}; need at least 6")
     best = None
     for k in range(3, h.size - 2):
         lower, upper = np.polyfit(h[:k], y[:k], 1, full=True), np.polyfit(h[k - 1:], y[k - 1:], 1, full=True)

@@ -10,9 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from analysis import claims, style
+from analysis import claims, robustness, style
 from study import runs as stored, setups
-from analysis.style import plt
+from analysis.style import styled, subplots
 
 # (name, the run columns it changes, what it reads): "base" is the package's default; "lowering" combines the
 # run readings that each lower v_t+ at P+ = 3.6 (beyond the rule fixed before the runs, which called for none)
@@ -147,17 +147,27 @@ def by_reading(runs):
     return out
 
 
-def rows(groups, cross, deep=()):
-    """[(reading, ordinate, [Claim])] in READINGS order; a row's cross-case claim over the runs of its model
+def judges(groups, cross, deep=()):
+    """[(reading, ordinate, judge)] in READINGS order, ``judge(ordinate)`` the row's [Claim] read by an ordinate
+    (its choices changed, for analysis/robustness.py); a row's cross-case claim over the runs of its model
     (model_of) among ``cross``, the six cases at P+ = 3.6, and its Fig. 6 claim over its model's runs among
     ``deep`` (a bed deeper than Fig. 6's height) where there are any."""
     across, deeper = by_reading(cross), by_reading(deep)
-    out = []
-    for name, *_ in READINGS:
-        for o, runs in ordinates(name, groups[name]) if name in groups else ():
-            out.append((name, o, claims.judge(runs, o, read_by(o, across.get(model_of(name), [])),
-                                              deeper.get(model_of(name), []))))
-    return out
+
+    def judge_of(name, runs):
+        return lambda o: claims.judge(runs, o, read_by(o, across.get(model_of(name), [])), deeper.get(model_of(name), []))
+    return [(name, o, judge_of(name, runs)) for name, *_ in READINGS
+            for o, runs in (ordinates(name, groups[name]) if name in groups else ())]
+
+
+def rows(groups, cross, deep=()):
+    """[(reading, ordinate, [Claim])] of judges(), under the package's choices."""
+    return [(name, o, judge(o)) for name, o, judge in judges(groups, cross, deep)]
+
+
+def robust_rows(groups, cross, deep=()):
+    """[(row label, [analysis.robustness.Robust])] of every reading and ordinate."""
+    return [(label(name, o), robustness.judged(judge, o)) for name, o, judge in judges(groups, cross, deep)]
 
 
 def not_run(declared):
@@ -202,11 +212,12 @@ def best(table_rows):
     return max(table_rows, key=lambda row: score(row[2]))
 
 
+@styled
 def figure(groups, table_rows):
     """Fig. 4 (steady value against P+, every bed) under today's reading beside the best reading."""
     top = best(table_rows)
     panels = [("base", claims.Ordinate()), top[:2]]
-    fig, axes = plt.subplots(1, 2, figsize=(7.2, 3.4), sharey=False)
+    fig, axes = subplots(1, 2, figsize=(7.2, 3.4), sharey=False)
     grid = np.geomspace(0.3, 20, 100)
     for ax, (name, ordinate) in zip(axes, panels):
         runs = groups.get(name, [])
@@ -309,7 +320,7 @@ def report(declared, root, out, cross_declared=(), deep_declared=()):
     judged = judge_all(declared, root, cross_declared, deep_declared)
     groups, missing, cross, deep, table_rows = judged.groups, judged.missing, judged.cross, judged.deep, judged.rows
     if "base" not in groups:
-        return {"readings": "No run of the base reading yet.", "verdicts": "", "measures": ""}
+        return {"readings": "No run of the base reading yet.", "verdicts": "", "measures": "", "robustness": ""}
     style.save(figure(groups, table_rows), out, "fig_readings")
     out_blocks = blocks(table_rows, missing)
     if cross:
@@ -318,4 +329,7 @@ def report(declared, root, out, cross_declared=(), deep_declared=()):
     out_blocks["measures"] += pending(deep_declared, deep, "On the deep bed (Fig. 6)")
     out_blocks["measures"] += "\n\n" + mean_top_reach(groups, cross)
     out_blocks["verdicts"] += "\n\n" + combination_rule(groups) + "\n\n" + cross_case_rule(groups)
+    robust = robust_rows(groups, cross, deep)
+    out_blocks["robustness"] = "\n\n".join([robustness.variants_text(), robustness.matrix(robust),
+                                             robustness.by_choice(robust), robustness.reversals(robust)])
     return out_blocks

@@ -5,7 +5,7 @@ compared with the base run of the same P+. Variants on beds of their own (a wide
 carry bed-to-bed variation in their ratio too (see the ensemble's spread). The paper says a factor-two
 change of its numerical parameters changes little; "within 2x" tests that claim for each variant.
 """
-from analysis.style import block, plt
+from analysis.style import block, styled, subplots
 from analysis import figures, reference, steady
 from study import runs as stored
 from study.paths import run_folder
@@ -54,8 +54,9 @@ def markdown(out, missing):
     return "\n".join(lines) + "\n"
 
 
+@styled
 def figure(out, title="Case 5 sensitivity (grey: within a factor 2)"):
-    fig, ax = plt.subplots(figsize=(4.8, 3.0))
+    fig, ax = subplots(figsize=(4.8, 3.0))
     names = list(dict.fromkeys(r["variant"] for r in out))
     for k, p in enumerate(sorted({r["p_plus"] for r in out})):
         mine = [r for r in out if r["p_plus"] == p]

@@ -15,7 +15,7 @@ from scipy import optimize
 
 from analysis import reference, steady
 from study import runs as stored
-from analysis.style import block, plt
+from analysis.style import block, styled, subplots
 from engines import units
 
 V_SMALL = 1.0e-2          # u*: the "small value" of the crossing criterion
@@ -148,16 +148,21 @@ def curves(ax):
     for k, (src, flow, _, theta, pm) in enumerate(reference.LAMINAR_THRESHOLDS):
         ax.axhspan(theta - pm, theta + pm, color=f"C{k + 2}", alpha=0.18, lw=0,
                    label=f"{src.split(', ')[0]}, {flow}: {theta:g} $\\pm$ {pm:g}")
+    for src, flow, _, theta, pm in reference.REGIME_NOT_STATED:
+        ax.axhspan(theta - pm, theta + pm, fill=False, hatch="///", ec="0.8", lw=0,
+                   label=f"{src.split(', ')[0]}, {flow}: {theta:g} $\\pm$ {pm:g}")
     ax.plot([row.d_plus for row in units.TABLE1.values()], [row.theta_crit for row in units.TABLE1.values()],
             "kx", ms=5, label=PAPER)
 
 
-def figure(out):
+@styled
+def figure(out, from_flux=()):
     """A panel per flow: the runs (filled: resolved motion), the onset bracket (bar) and the
-    v_t+ = V_SMALL crossing with its bracket (star), beside the empirical curves."""
+    v_t+ = V_SMALL crossing with its bracket (star), beside the empirical curves; on the coupled flow's panel
+    also ``from_flux``, [(d_mm, R*, theta_c, (low, high))] of the flux study (diamond, its 95 % bar)."""
     found = thresholds(out)
     profiles = sorted({p for _, p in found})
-    fig, axes = plt.subplots(1, len(profiles), figsize=(3.3 * len(profiles), 3.6), sharey=True, squeeze=False)
+    fig, axes = subplots(1, len(profiles), figsize=(3.3 * len(profiles), 3.6), sharey=True, squeeze=False)
     for ax, profile in zip(axes[0], profiles):
         curves(ax)
         for (d_mm, kind), th in found.items():
@@ -176,13 +181,20 @@ def figure(out):
                 ax.errorbar(grain_reynolds(mid, th["dstar"]) * (1.08 if fmt == "*" else 1.0), mid,
                             yerr=[[mid - low], [high - mid]], fmt=fmt, ms=7, color=colour, lw=1.2, capsize=2,
                             label=f"{what}, d = {d_mm:g} mm")
+        for d_mm, r_star, theta_c, (low, high) in (from_flux if profile == "coupled" else ()):
+            ax.errorbar(r_star, theta_c, yerr=[[theta_c - low], [high - theta_c]], fmt="D", ms=5, mfc="white",
+                        color=size_style(d_mm)[0], capsize=2, label=f"flux to zero, d = {d_mm:g} mm")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("$R_* = u_* d / \\nu$")
         ax.set_title("flow coupled both ways" if profile == "coupled" else f"{profile} profile", fontsize=7)
-        ax.legend(fontsize=4.5, loc="upper right")
     axes[0][0].set_ylabel("$\\theta$")
-    fig.tight_layout()
+    shown = {}
+    for ax in axes[0]:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            shown.setdefault(label, handle)
+    fig.legend(list(shown.values()), list(shown), loc="lower center", ncol=2, fontsize=5, frameon=False)
+    fig.tight_layout(rect=(0, 0.06 + 0.022 * ((len(shown) + 1) // 2), 1, 1))
     return fig
 
 

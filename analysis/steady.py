@@ -44,10 +44,13 @@ class Steady:
     initial: float
     drift: float = 0.0          # (second half - first half) / |value| of the window
     drift_sigma: float = 0.0    # the same difference in its standard errors
+    tested: str = ""            # the state another test decided (analysis/choices.py), in place of the 10 % rule
 
     @property
     def state(self):
         """locked (no resolved motion), steady, or drifting (resolved, its window not yet steady)."""
+        if self.tested:
+            return self.tested
         if not self.resolved:
             return "locked"
         return "steady" if abs(self.drift) <= DRIFT_TOLERANCE or abs(self.drift_sigma) <= DRIFT_SIGMA else "drifting"
@@ -67,15 +70,26 @@ def settling_residual(t, v):
     return float(np.mean(np.abs(v[t <= INITIAL_T_PLUS])))
 
 
-def window_start(t, ramp_t_plus):
-    return max(float(ramp_t_plus), float(t[-1]) - WINDOW_FRACTION * (float(t[-1]) - float(t[0])))
+# the windows a careful reader could average over: (name, its rule for the window's start from the run's end)
+WINDOWS = {"last third": lambda end, ramp: max(ramp, 2.0 * end / 3.0),
+           "last half": lambda end, ramp: max(ramp, end / 2.0),
+           "after t+ = 40": lambda end, ramp: max(ramp, 40.0)}
+DEFAULT_WINDOW = "last third"
 
 
-def steady(t, v, ramp_t_plus=20.0, initial=None):
-    """Steady value of the signal v(t); the window starts at the ramp's end at the earliest. Its trend is
-    judged against ``initial``, by default the mean |v| over t+ <= INITIAL_T_PLUS (the settling residual)."""
+def window_start(t, ramp_t_plus, window=DEFAULT_WINDOW):
+    """Where the averaging window named ``window`` (WINDOWS) starts on a run sampled at ``t``."""
+    if window not in WINDOWS:
+        raise ValueError(f"window: {window!r} not allowed (allowed: {', '.join(WINDOWS)})")
+    return WINDOWS[window](float(t[-1]), float(ramp_t_plus))
+
+
+def steady(t, v, ramp_t_plus=20.0, initial=None, window=DEFAULT_WINDOW):
+    """Steady value of the signal v(t) over ``window`` (the last third by default); the window starts at the
+    ramp's end at the earliest. Its trend is judged against ``initial``, by default the mean |v| over
+    t+ <= INITIAL_T_PLUS (the settling residual)."""
     t, v = np.asarray(t, dtype=float), np.asarray(v, dtype=float)
-    start = window_start(t, ramp_t_plus)
+    start = window_start(t, ramp_t_plus, window)
     w = v[t >= start]
     if w.size < BLOCKS:
         raise ValueError(f"steady: only {w.size} samples after t+ = {start:g}; run longer than the ramp")

@@ -21,7 +21,7 @@ from scipy import stats
 
 from analysis import reference
 from study import results
-from analysis.style import plt, save
+from analysis.style import save, styled, subplots
 from engines import units
 
 TAIL_QUANTILE = 0.8        # the tail above this quantile of the pooled column tops is fitted
@@ -118,8 +118,9 @@ def markdown(out):
     return "\n".join(lines) + "\n"
 
 
+@styled
 def figure(out):
-    fig, ax = plt.subplots(figsize=(4.2, 3.2))
+    fig, ax = subplots(figsize=(4.2, 3.2))
     a = np.array([r[1] for r in out["rows"]])
     ax.plot(a, [r[3] for r in out["rows"]], "o", ms=4, label="beds: highest top - mean top")
     u, xi, sigma, p = out["fit"]

@@ -11,7 +11,7 @@ marked on a figure of v_t+(t+).
 import numpy as np
 
 from study import runs as stored
-from analysis.style import block, plt
+from analysis.style import block, styled, subplots
 from engines import sweeps
 
 MOVING_U_STAR = 1e-3      # the top layer "moves" when its mean streamwise velocity exceeds this (u*)
@@ -115,9 +115,10 @@ def markdown(out, missing):
     return "\n".join(lines) + "\n"
 
 
+@styled
 def figure(out):
     p_values = sorted({r["p_plus"] for r in out})
-    fig, axes = plt.subplots(len(p_values), 1, figsize=(5.0, 1.8 * len(p_values)), squeeze=False, sharex=True)
+    fig, axes = subplots(len(p_values), 1, figsize=(5.0, 1.8 * len(p_values)), squeeze=False, sharex=True)
     for ax, p in zip(axes[:, 0], p_values):
         for r in (x for x in out if x["p_plus"] == p):
             plain = r["amplitude"] == 0                  # on top, dashed: the runs with events share its start

@@ -3,14 +3,31 @@
     /usr/bin/python3 -m studies list
     ./run_all.sh STUDY [--from-reference] [--figures-only] [--scheduler slurm]   (studies/__main__.py)
 
-A study's page docs/studies/NAME.md holds its report's generated blocks (study/declare.py). A table
-file of one's own (FILE.table) is a study too: its lines run as they are, reported run by run.
+A file of this folder that defines STUDY (a study/declare.py Study) is a study: nothing else registers it. Its
+table yade_scripts/NAME.table is written from the declaration when it first runs, and its page
+docs/studies/NAME.md on its first ``report --docs`` (studies/pipeline.py). A table file of one's own
+(FILE.table) is a study too: its lines run as they are, reported run by run.
 """
 import importlib
 import os
+import re
 
-NAMES = ("smoke", "quick", "ensemble", "table1", "paper", "readings", "sensitivity", "convergence", "contacts",
-         "settling", "shields", "onset", "flux", "cessation", "decided", "sweeps", "coupled", "surface", "penetration", "findings", "benchmarks")
+HERE = os.path.dirname(os.path.abspath(__file__))
+# the order the README and `studies list` give the studies in; a study not named here follows, by name
+ORDER = ("smoke", "quick", "ensemble", "table1", "paper", "readings", "sensitivity", "convergence", "contacts",
+         "settling", "shields", "onset", "flux", "cessation", "decided", "sweeps", "coupled", "surface", "penetration",
+         "findings", "benchmarks")
+DECLARES = re.compile(r"^STUDY\s*=", re.M)
+
+
+def discovered(folder=HERE):
+    """The names of the files in ``folder`` that define STUDY, in ORDER and then by name."""
+    found = {f[:-3] for f in os.listdir(folder) if f.endswith(".py") and not f.startswith("_")
+             and DECLARES.search(open(os.path.join(folder, f)).read())}
+    return tuple(n for n in ORDER if n in found) + tuple(sorted(found - set(ORDER)))
+
+
+NAMES = discovered()
 
 
 def from_table(path):

@@ -10,9 +10,9 @@
     /usr/bin/python3 -m studies docs                          every page's generated blocks from reference/
 
 ``run`` is the whole study: check its runs, restore the committed reference results (with
---from-reference: only what they lack is run; with --figures-only nothing is run), build the
-beds, run the table with yade-batch, check the runs, write the report to
-<results>/reports/STUDY/. ``report --results reference --docs`` regenerates the study's page
+--from-reference: only what they lack is run), build the beds, run the table with yade-batch, check
+the runs, write the report to <results>/reports/STUDY/; with --figures-only nothing is run or copied:
+the report reads reference/ where it lies. ``report --results reference --docs`` regenerates the study's page
 docs/studies/STUDY.md from the committed results. Bad input: one line naming the field, exit 2.
 """
 import argparse
@@ -46,21 +46,74 @@ def write_tables():
     return 0
 
 
+class DefaultsShown(argparse.HelpFormatter):
+    """Help that gives an option's default where it has one (not for flags, nor where the help says it)."""
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if action.default not in (None, False, argparse.SUPPRESS) and "default" not in text:
+            text += " (default: %(default)s)"
+        return text
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """Bad input is one line naming what is wrong, and exit status 2 (argparse's own errors included)."""
+    def error(self, message):
+        print(f"error: {message}", file=sys.stderr)
+        sys.exit(2)
+
+
+OPTIONS = {
+    "jobs": (("--jobs",), dict(type=int, default=2, metavar="N", help="beds and runs at a time, one thread each")),
+    "results": (("--results",), dict(default="results", metavar="DIR",
+                                     help="the results folder (report: reference reads the committed results)")),
+    "from_reference": (("--from-reference",), dict(action="store_true",
+                                                   help="restore the committed results first; run only what they lack")),
+    "figures_only": (("--figures-only",), dict(action="store_true",
+                                               help="run nothing: the report and figures into <results>/reports/STUDY/ "
+                                                    "from reference/, read where it lies")),
+    "docs": (("--docs",), dict(action="store_true", help="also write the study's page's generated blocks and figures")),
+}
+# (help, example, its options) of each subcommand; "slurm" adds studies/slurm.py's options
+COMMANDS = {
+    "list": ("the studies, their runs and what each is", "list", ()),
+    "run": ("the whole study: validate, restore, build the beds, run the table, check, report", "run quick --jobs 2",
+            ("jobs", "results", "from_reference", "figures_only")),
+    "slurm": ("the whole study on a SLURM cluster: beds, runs and report as array jobs",
+              "slurm table1 --partition short --time 04:00:00 --dry-run", ("results",)),
+    "report": ("the study's report from stored results into <results>/reports/STUDY/",
+               "report table1 --results reference --docs", ("results", "docs")),
+    "validate": ("check every run's parameters and that the table on disk is the declared one", "validate table1", ()),
+    "beds": ("build the beds the study's incomplete runs need", "beds table1 --jobs 2", ("jobs", "results")),
+    "check": ("each run's status; exit 1 if one is missing, failed or incomplete", "check quick --results results",
+              ("results",)),
+    "tables": ("write yade_scripts/STUDY.table of every study from its declaration", "tables", ()),
+    "docs": ("every page's generated blocks and figures, and the README's table, from reference/", "docs", ()),
+}
+NEEDS_STUDY = ("run", "slurm", "report", "validate", "beds", "check")
+
+
 def parser():
-    p = argparse.ArgumentParser(prog="studies", description=__doc__.split("\n")[0])
-    p.add_argument("command", choices=("list", "run", "slurm", "report", "validate", "beds", "check", "tables", "docs"))
-    p.add_argument("study", nargs="?", help=f"one of {', '.join(NAMES)}")
-    p.add_argument("--jobs", type=int, default=2)
-    p.add_argument("--results", default="results")
-    p.add_argument("--from-reference", action="store_true")
-    p.add_argument("--figures-only", action="store_true")
-    p.add_argument("--docs", action="store_true", help="report: also regenerate docs/studies/STUDY.md's blocks")
+    p = OneLineParser(prog="python3 -m studies", description=__doc__.split("\n")[0],
+                      epilog="Each subcommand's options: python3 -m studies SUBCOMMAND --help.")
+    sub = p.add_subparsers(dest="command", required=True, metavar="SUBCOMMAND", parser_class=OneLineParser)
+    for name, (what, example, options) in COMMANDS.items():
+        c = sub.add_parser(name, help=what, description=what, epilog=f"example: python3 -m studies {example}",
+                           formatter_class=DefaultsShown)
+        if name in NEEDS_STUDY:
+            c.add_argument("study", help=f"one of {', '.join(NAMES)}")
+        for option in options:
+            flags, kwargs = OPTIONS[option]
+            c.add_argument(*flags, **kwargs)
+        if name == "slurm":
+            slurm.add_options(c)
     return p
 
 
 def main(argv):
     args, rest = parser().parse_known_args(argv)
     try:
+        if rest:
+            raise ValueError(f"{rest[0]}: not an option of {args.command}")
         if args.command == "list":
             print(table_of_studies())
             return 0
@@ -68,16 +121,12 @@ def main(argv):
             return write_tables()
         if args.command == "docs":
             return write_docs()
-        if args.study is None:
-            raise ValueError(f"study: none given (allowed: {', '.join(NAMES)})")
         s = study(args.study)
         if args.command == "slurm":
-            return slurm.main(s, [*rest, "--results", args.results])
-        if rest:
-            raise ValueError(f"{rest[0]}: not an option of {args.command}")
-        if args.jobs < 1:
+            return slurm.main(s, args)
+        if getattr(args, "jobs", 1) < 1:
             raise ValueError(f"jobs: {args.jobs} not allowed (allowed: 1 or more)")
-        root = os.path.abspath(args.results)
+        root = os.path.abspath(args.results) if hasattr(args, "results") else None
         if args.command == "run":
             return pipeline.run(s, args.jobs, root, args.from_reference, args.figures_only)
         pipeline.validate(s)

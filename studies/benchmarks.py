@@ -6,7 +6,7 @@ import statistics
 
 from study import paths, results, runs as stored
 from study.declare import Study
-from studies import cessation, quick, ensemble, onset, readings as readings_study, shields, table1
+from studies import cessation, decided, ensemble, flux, onset, quick, readings as readings_study, sensitivity, shields, table1
 
 PAPER_SPHERES = 136_000       # the paper's domain for Case 5 (studies/paper.py's largest bed set)
 PAPER_STEPS = 100.0 / 2e-4    # a paper run: 100 t+ at the collision step
@@ -106,7 +106,9 @@ def paper_run(m):
 RUN_GROUPS = (("quick, ensemble, readings", quick.RUNS + ensemble.RUNS + readings_study.ON_QUICK_BEDS),
               ("shields", shields.RUNS), ("onset", onset.RUNS), ("cessation", cessation.RUNS),
               ("table1, readings across the cases (study beds)", table1.RUNS + readings_study.ACROSS),
-              ("readings on the deep bed (depth32)", readings_study.DEEP))
+              ("readings on the deep bed (depth32)", readings_study.DEEP),
+              ("sensitivity (quick beds and two larger)", sensitivity.RUNS),
+              ("decided: runs held to 300 t+ from t+ = 0", decided.RUNS), ("flux (onset beds, 320 t+)", flux.RUNS))
 
 
 def runs_cost(root):

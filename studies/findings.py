@@ -1,16 +1,19 @@
 """The paper against the package (docs/findings.md): its numbers, each computed from the committed runs of
 the studies that measure it, by the same analysis their pages use."""
+import functools
+
 import numpy as np
 
 from engines import units
-from analysis import bed_methods, cessation, claims, convergence, figures, onset, readings, reference, sensitivity, shields
+from analysis import bed_methods, cessation, claims, convergence, exponent, figures, flux, onset, readings, reference, robustness
+from analysis import sensitivity, shields
 from analysis import thresholds as thresholds_of
 from analysis import contacts as contact_ratios
 from study import paths, runs as stored
 from study.declare import Study
 from studies import contacts, ensemble, quick, readings as readings_study, settling, sweeps, table1
 from studies import cessation as cessation_study, onset as onset_study, shields as shields_study
-from studies import convergence as convergence_study
+from studies import convergence as convergence_study, flux as flux_study
 
 VT = claims.Ordinate()
 P36 = reference.GYR_SCHMID_P_PLUS
@@ -65,18 +68,41 @@ def headline(root):
     return "\n".join(rows)
 
 
+@functools.lru_cache(maxsize=4)
+def judged_readings(root):
+    """The readings study's runs under ``root``, judged (the verdicts, the abstract and the matrix read them)."""
+    return readings.judge_all(readings_study.ON_QUICK_BEDS, root, readings_study.ACROSS_DECLARED, readings_study.DEEP)
+
+
+@functools.lru_cache(maxsize=4)
+def robust_of(root):
+    return robust_rows(root, judged_readings(root))
+
+
+def table1_judge(root, cross):
+    """judge(ordinate) of table1's runs (the study beds, six cases, 60 t+), its cross-case claim over the base
+    reading's runs among ``cross``."""
+    runs = loaded(root, table1.RUNS)
+    base = readings.read_by(VT, readings.by_reading(cross).get("base", []))
+    return lambda o: claims.judge(runs, o, base)
+
+
+def robust_rows(root, judged):
+    """[(row label, [Robust])]: table1 (v_t+ and v/u0) first, then every reading on the quick beds."""
+    judge = table1_judge(root, judged.cross)
+    first = [(f"table1{' + ' + o.label() if o.label() else ''} (study beds, 60 t+)", robustness.judged(judge, o))
+             for o in (VT, claims.Ordinate(per_slip=True))]
+    return first + readings.robust_rows(judged.groups, judged.cross, judged.deep)
+
+
 def verdicts(root):
-    """For each claim, the readings that agree with it (readings study, the criteria fixed before the runs)."""
-    judged = readings.judge_all(readings_study.ON_QUICK_BEDS, root, readings_study.ACROSS_DECLARED,
-                                readings_study.DEEP)
+    """Every claim against every reading as a matrix of marks (readings in rows, analysis/robustness.py), the
+    choices that reverse a verdict, and the lines that the readings study's page gives at length."""
+    judged = judged_readings(root)
     groups, table = judged.groups, judged.rows
-    lines = ["| claim | readings that agree | that differ | undecided or not testable |", "|---|---|---|---|"]
-    for k, claim in enumerate(claims.CLAIMS):
-        by = {v: [readings.label(n, o) for n, o, cs in table if cs[k].verdict == v] for v in
-              (claims.AGREES, claims.DIFFERS)}
-        rest = [readings.label(n, o) for n, o, cs in table if cs[k].verdict not in (claims.AGREES, claims.DIFFERS)]
-        lines.append(f"| {claim} | {', '.join(by[claims.AGREES]) or '-'} | {', '.join(by[claims.DIFFERS]) or '-'} | "
-                     f"{', '.join(rest) or '-'} |")
+    robust = robust_of(root)
+    lines = [robustness.matrix(robust), "", "Verdicts a choice reverses (the choices: docs/studies/readings.md):", "",
+             robustness.reversals(robust)]
     ends = (scatter_line(table), bed_scatter_line(judged.cross), most_line(table)) if table else ()
     lines += [part for line in ends if line for part in ("", line)]
     complete = {run.name for run in judged.cross + judged.deep}
@@ -141,6 +167,7 @@ def fig4(root):
                      f"(95 %: {law.n_interval[0]:.2f} to {law.n_interval[1]:.2f}, {law.points} runs"
                      + (f", {law.drifting} drifting left out" if law.drifting else "") +
                      f"); the paper's 3 {'lies inside' if law.n_interval[0] <= 3 <= law.n_interval[1] else 'lies outside'}.")
+        lines += ["", exponent_table(root)]
     means = {}
     for r in loaded(root, quick.RUNS, ensemble.RUNS):
         s = VT.steady(r)
@@ -152,6 +179,15 @@ def fig4(root):
         slope = np.log(np.mean(means[b]) / np.mean(means[a])) / np.log(b / a)
         lines.append(f"| {a:g} | {b:g} | {min(len(means[a]), len(means[b]))} | {slope:.2f} |")
     return "\n".join(lines)
+
+
+def exponent_table(root):
+    """n of table1 (v_t+ and v/u0) and of the quick beds, with its intervals three ways (analysis/exponent.py)."""
+    sets = (("table1, v_t+", loaded(root, table1.RUNS), VT),
+            ("table1, v/u0", loaded(root, table1.RUNS), claims.Ordinate(per_slip=True)),
+            ("quick and ensemble, v_t+", loaded(root, quick.RUNS, ensemble.RUNS), VT))
+    found = [(label, exponent.exponent(runs, o)) for label, runs, o in sets]
+    return "\n".join([exponent.HEADER] + [exponent.markdown(e, label) for label, e in found if e is not None])
 
 
 def stop_heights(root):
@@ -295,11 +331,49 @@ def between_sizes(started):
     return f"The onset intervals, size against the next size up: {text}: {verdict}"
 
 
+def abstract(root):
+    """The findings in a few sentences, each number from the blocks below it."""
+    runs = loaded(root, table1.RUNS)
+    values = [VT.steady(r).value for r in at(runs)]
+    mean, low, high = claims.t_interval(values)
+    e = exponent.exponent(runs)
+    rows = robust_of(root)
+    marks = [r.mark for _, robust in rows for r in robust]
+    fragile = marks.count(robustness.FRAGILE_MARK)
+    switch = [robust[claims.CLAIMS.index("trend switch in 1.4 < P+ < 3.6")].verdict for _, robust in rows]
+    flux_runs = len(flux.rows(flux_study.RUNS, root)[0])
+    return " ".join([
+        f"At P+ = {P36:g}, Gyr and Schmid's slip, the package's Case 5 top layer moves at v_t+ = {mean:.2g} "
+        f"({low:.2g} to {high:.2g} over {len(values)} beds of the 12 x 8 d cell), {mean / reference.VT_AT_GYR_SCHMID:.1f} "
+        "times the paper's 0.25; the parts of the set-up the paper leaves open move it little (sections 1 and 2).",
+        f"Fig. 4's exponent over the six cases is n = {e.n:.2f} ({e.by_cases[0]:.2f} to {e.by_cases[1]:.2f} over cases "
+        f"and beds), but {e.well_resolved:.2f} over the {e.well_points} runs with {exponent.WELL_RESOLVED:g} <= P+ < 10: "
+        "a slope near the paper's 3 comes from the few slow runs near the threshold (section 4).",
+        f"Of the {len(marks)} verdicts of the claims against the readings, {fragile} are fragile (one analysis choice "
+        f"reverses them) and {marks.count(robustness.UNDECIDED_MARK)} undecided. Fig. 3's trend switch, judged on "
+        f"the beds whose runs at P+ = 1.4 and 3.6 are both decided, agrees on {switch.count(claims.AGREES)} of "
+        f"{len(rows)} rows, differs on {switch.count(claims.DIFFERS)} and is undecided on "
+        f"{switch.count(claims.UNDECIDED)} (section 3).",
+        f"The flux study, which locates the Shields threshold as the laminar experiments do, has {flux_runs} of its "
+        f"{len(flux_study.RUNS)} runs with a flux committed; the comparison with laminar experiments rests on one stated value, "
+        f"Ouriemi et al. (2007), theta_c = {reference.LAMINAR_THRESHOLDS[0][3]:g} +- "
+        f"{reference.LAMINAR_THRESHOLDS[0][4]:g} (section 6)."])
+
+
+def figures_shown(root):
+    """The figures docs/findings.md and the README show: Fig. 4 of table1 with each run's state, the verdicts
+    matrix, and the Shields diagram."""
+    runs = sorted(loaded(root, table1.RUNS), key=lambda r: (r.case, r.p_plus, r.meta["params"]["seed"]))
+    return {"fig4_states": figures.fig4(runs), "verdicts": robustness.figure(robust_of(root)),
+            "shields": shields.figure(shields.rows(shields_study.RUNS, root)[0],
+                                      flux.for_diagram(flux.rows(flux_study.RUNS, root)[0]))}
+
+
 def report(root, out):
-    return {name: make(root) for name, make in (("headline", headline), ("verdicts", verdicts), ("fig4", fig4),
-                                                ("budget", budget), ("steadiness", steadiness),
+    return {name: make(root) for name, make in (("abstract", abstract), ("headline", headline), ("verdicts", verdicts),
+                                                ("fig4", fig4), ("budget", budget), ("steadiness", steadiness),
                                                 ("stop_heights", stop_heights), ("thresholds", thresholds))}
 
 
 STUDY = Study("findings", "the paper's claims against the package's, every number from the committed runs",
-              report=report, doc=paths.DOCS + "/findings.md")
+              report=report, doc=paths.DOCS + "/findings.md", figures=figures_shown)

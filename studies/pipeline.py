@@ -9,6 +9,7 @@ import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
+from analysis import style
 from engines.contacts import Contacts
 from study import archive, declare, params, paths, results, setups, tables
 from study.paths import bed_folder, run_folder
@@ -18,11 +19,13 @@ PYTHON = "/usr/bin/python3"
 
 def validate(study):
     """Every run of the study checked (study/params.py): ValueError names the first bad field; and its
-    table on disk is the one its declaration generates."""
+    table on disk is the one its declaration generates (a study run for the first time gets it written)."""
     for r in study.runs:
         params.check(dict(r.params))
-    if study.generated and study.runs and (not os.path.exists(study.table) or
-                                           open(study.table).read() != study.table_text()):
+    if study.generated and study.runs and not os.path.exists(study.table):
+        results.atomic_write(study.table, study.table_text())
+        print(f"table: {os.path.relpath(study.table, paths.REPO)} written from studies/{study.name}.py", flush=True)
+    if study.generated and study.runs and open(study.table).read() != study.table_text():
         raise ValueError(f"table: {os.path.relpath(study.table, paths.REPO)} is not the table studies/{study.name}.py "
                          f"declares; write it with /usr/bin/python3 -m studies tables")
 
@@ -123,33 +126,42 @@ def restore(root="results"):
     return 0
 
 
-def report(study, root="results", docs=False):
-    """The study's report into <root>/reports/<name>/ (report.md and its figures; results/reports/ for the
-    committed reference/, which holds data only); with ``docs``, its blocks also into docs/studies/<name>.md
-    (from the reference results: tests/test_docs.py checks them)."""
+def report(study, root="results", docs=False, into=None):
+    """The study's report of the results under ``root`` into <into>/reports/<name>/ (report.md and its figures;
+    ``into`` is ``root`` by default, results/ for the committed reference/, which holds data only); with
+    ``docs``, its blocks also into its page and its figures into docs/figures/ (from the reference results:
+    tests/test_docs.py checks them)."""
     if study.report is None:
         return 0
     same = os.path.abspath(root) == os.path.abspath(paths.REFERENCE)
-    out = paths.report_folder(os.path.join(paths.REPO, "results") if same else root, study.name)
+    out = paths.report_folder(into or (os.path.join(paths.REPO, "results") if same else root), study.name)
     os.makedirs(out, exist_ok=True)
     blocks = study.report(root, out)
     text = "\n\n".join([f"# {study.name}: {study.about}"] + [f"## {name}\n\n{md.strip()}" for name, md in blocks.items()])
     results.atomic_write(os.path.join(out, "report.md"), text + "\n")
     if docs:
-        results.atomic_write(study.page, declare.fill(open(study.page).read(), study.name, blocks))
+        page = open(study.page).read() if os.path.exists(study.page) else declare.new_page(study.name, study.about, blocks)
+        results.atomic_write(study.page, declare.fill(page, study.name, blocks))
+        for name, fig in (study.figures(root) if study.figures else {}).items():
+            style.save_png(fig, os.path.join(paths.DOC_FIGURES, f"{name}.png"))
     print(f"report: {study.name} -> {out}/report.md" + (f" and {os.path.relpath(study.page, paths.REPO)}" if docs else ""),
           flush=True)
     return 0
 
 
 def run(study, jobs=2, root="results", from_reference=False, figures_only=False):
-    """The whole study: validate, restore (with ``from_reference`` or ``figures_only``), beds, runs,
-    check, report; the exit status is 1 if a bed or run failed, the report written all the same."""
+    """The whole study: validate, restore (with ``from_reference``), beds, runs, check, report; the exit status
+    is 1 if a bed or run failed, the report written all the same. With ``figures_only`` nothing is run or
+    copied: the report reads reference/ where it lies and is written under ``root``."""
     validate(study)
-    if from_reference or figures_only:
+    if figures_only:
+        report(study, paths.REFERENCE, into=root)
+        print(f"results: {root} (reports/{study.name}/ for the report and figures, from reference/)")
+        return 0
+    if from_reference:
         restore(root)
     status = 0
-    if not figures_only and study.runs:
+    if study.runs:
         status |= build_beds(study, jobs, root)
         run_table(study, jobs, root)
         status |= check(study, root)

@@ -47,12 +47,11 @@ def resources(study):
             max((r.mem for r in sets), key=mem))
 
 
-def options(study, argv):
-    p = argparse.ArgumentParser(prog="run_all.sh STUDY --scheduler slurm", description=__doc__.split("\n")[0])
-    p.add_argument("--results", default="results")
-    p.add_argument("--partition")
-    p.add_argument("--account")
-    p.add_argument("--time", help="time limit of a bed or run task (default: the bed sets')")
+def add_options(p):
+    """The SLURM options, on an argparse parser (run_all.sh --scheduler slurm and studies slurm share them)."""
+    p.add_argument("--partition", help="the partition to submit to (default: the cluster's)")
+    p.add_argument("--account", help="the account to charge (default: the user's)")
+    p.add_argument("--time", help="time limit of a bed or run task, [D-]HH:MM:SS (default: the bed sets')")
     p.add_argument("--threads", type=int,
                    help="OpenMP threads per task (default: the bed sets'); more than 1: not bitwise reproducible")
     p.add_argument("--mem", help="memory per task, as sbatch takes it (default: the bed sets')")
@@ -60,7 +59,18 @@ def options(study, argv):
                    "checkpoint interval of a run takes (default: the bed sets')")
     p.add_argument("--dry-run", action="store_true", help="print the sbatch commands and scripts, submit nothing")
     p.add_argument("--wait", action="store_true", help="wait for the analysis job and return its exit status")
-    a = p.parse_args(argv)
+    return p
+
+
+def options(study, argv):
+    """The parsed SLURM options of ``argv`` (with --results) for ``study``, completed by resolve()."""
+    p = argparse.ArgumentParser(prog="run_all.sh STUDY --scheduler slurm", description=__doc__.split("\n")[0])
+    p.add_argument("--results", default="results")
+    return resolve(study, add_options(p).parse_args(argv))
+
+
+def resolve(study, a):
+    """The options ``a`` with the study and each default the bed sets give; ValueError names a bad one."""
     a.study = study
     time, threads, lead, mem = resources(study)
     a.time = a.time or time
@@ -185,9 +195,10 @@ def wait_for(args, path, ids, folder):
     return proc.wait()
 
 
-def main(study, argv):
+def main(study, a):
+    """Submit ``study`` with the parsed options ``a`` (add_options' and --results); exit status 2 on bad input."""
     try:
-        a = options(study, argv)
+        a = resolve(study, a)
         pipeline.validate(study)
         return submit(a)
     except (ValueError, OSError, RuntimeError) as e:

@@ -11,6 +11,7 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REFERENCE = os.path.join(REPO, "reference")        # committed compact results, in the results layout
 TABLES = os.path.join(REPO, "yade_scripts")        # the yade-batch tables, generated from studies/
 DOCS = os.path.join(REPO, "docs")
+DOC_FIGURES = os.path.join(DOCS, "figures")         # the figures the docs show, generated from reference/
 TOOLS = os.path.join(REPO, "tools")
 
 

@@ -15,6 +15,8 @@ from tests.conftest import REPO
 from yade_scripts import flow, scene
 from study.paths import bed_folder, run_folder
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 CASE = units.case(5)
 
 

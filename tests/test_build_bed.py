@@ -10,6 +10,8 @@ import pytest
 from study import results
 from tests.conftest import REPO
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 PYTHON = "/usr/bin/python3"
 
 

@@ -11,6 +11,8 @@ from yade import O
 from yade_scripts import flow, scene
 from study.paths import bed_folder
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 CASE = units.case(5)
 RAMP_T_PLUS = 0.2
 

@@ -1,11 +1,14 @@
 """The coupling's fast read/write path gives exactly the forces of a straightforward refresh."""
 import numpy as np
+import pytest
 
 from engines import concentration, coupling, forces, profile, units
 from tests import yade_env  # noqa: F401
 from yade import O
 from yade_scripts import flow, scene
 from study.paths import bed_folder
+
+pytestmark = pytest.mark.yade   # starts YADE
 
 CASE = units.case(5)
 

@@ -48,3 +48,33 @@ def test_the_readmes_table_of_studies_is_the_one_the_declarations_make():
     readme = open(f"{paths.REPO}/README.md").read()
     assert declare.fill(readme, "__main__", {"studies": table_of_studies()}) == readme, \
         "README.md's table of studies differs from the declarations: /usr/bin/python3 -m studies docs"
+
+
+@functools.lru_cache(maxsize=None)
+def figures(name):
+    """The figures a study's page shows, drawn once from the reference results."""
+    return study(name).figures(paths.REFERENCE)
+
+
+FIGURE_LINK = r"\]\((?:docs/)?figures/(\w+)\.png\)"
+SHOWN = [(s.name, f) for s in all_studies() if s.figures for f in dict.fromkeys(re.findall(FIGURE_LINK, open(s.page).read()))]
+
+
+@pytest.mark.parametrize("name,figure", SHOWN)
+def test_a_figure_the_docs_show_is_the_one_the_reference_draws_now(name, figure, tmp_path):
+    """Pixel for pixel: the committed PNG against the figure drawn again from reference/."""
+    from matplotlib import image
+    from analysis import style
+    import numpy as np
+    fresh = tmp_path / f"{figure}.png"
+    style.save_png(figures(name)[figure], str(fresh))
+    committed = f"{paths.DOC_FIGURES}/{figure}.png"
+    assert np.array_equal(image.imread(committed), image.imread(str(fresh))), \
+        f"{committed} differs from reference/: /usr/bin/python3 -m studies report {name} --results reference --docs"
+
+
+def test_every_figure_the_docs_show_is_one_a_study_draws():
+    shown = {f for s in all_studies() for f in re.findall(FIGURE_LINK, open(s.page).read())}
+    shown |= set(re.findall(FIGURE_LINK, open(f"{paths.REPO}/README.md").read()))
+    drawn = {f for s in all_studies() if s.figures for f in figures(s.name)}
+    assert shown == drawn and {f for _, f in SHOWN} == drawn

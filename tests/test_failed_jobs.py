@@ -3,10 +3,14 @@ is written all the same."""
 import os
 import shutil
 
+import pytest
+
 from study import results
 from study.declare import Study, run
 from study.paths import bed_folder, run_folder
 from studies import pipeline
+
+pytestmark = pytest.mark.yade   # starts YADE
 
 
 def with_a_broken_bed(smoke_root, root):

@@ -8,6 +8,8 @@ from tests import yade_env  # noqa: F401  (YADE importable)
 from study import params
 from yade_scripts import flow
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 CASE = units.case(5)
 BED = dict(bottom_m=CASE.d, lid_z_m=45.5 * CASE.d, slice_dz_m=0.5 * CASE.d, n_slices=96)
 SURFACE, P_PLUS = 7.0 * CASE.d, 3.6

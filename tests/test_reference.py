@@ -97,9 +97,9 @@ def test_reference_runs_are_complete_clean_and_compact():
     sizes = [os.path.getsize(p) for p in glob.glob(os.path.join(paths.REFERENCE, "**", "*"), recursive=True)
              if os.path.isfile(p) and not p.endswith((".png", ".pdf"))]     # figures are regenerated, never committed
     # a guard against scenes, checkpoints or uncompressed series, with room for every declared run complete
-    # (about 48 MB as runs and the study's 0.85 MB bed scenes are stored now, the onset's 320 t+ watches at 0.25 MB
-    # a run among them, the paper's domain apart)
-    assert max(sizes) < 5e6 and sum(sizes) < 52e6
+    # (about 80 MB as runs and the study's 0.85 MB bed scenes are stored on 2026-12-23: 50 MB then, with the flux
+    # study's 72 runs to come at 0.28 MB each and the decided study's 43 at about 0.18 MB; the paper's domain apart)
+    assert max(sizes) < 5e6 and sum(sizes) < 85e6
 
 
 def test_a_bed_scene_is_kept_only_below_the_size_limit_not_for_a_derived_bed_nor_where_the_preset_says(tmp_path):

@@ -15,6 +15,8 @@ from study import results
 from tests.conftest import REPO
 from study.paths import bed_folder, run_folder
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 TABLE = ("description case P_plus preset seed duration_t_plus ramp_t_plus checkpoint_t_plus remake_contacts\n"
          "resume 5 3.6 'smoke' 1 1.5 0.5 0.3 0\n"
          "resume_remade 5 3.6 'smoke' 1 1.5 0.5 0.3 1\n")

@@ -4,11 +4,14 @@ import shutil
 import subprocess
 import time
 
+import pytest
 
 from study import results
 from tests import sockets
 from tests.conftest import REPO
 from study.paths import bed_folder, run_folder
+
+pytestmark = pytest.mark.yade   # starts YADE
 
 REFERENCE = os.path.join(REPO, "tests", "reference", "smoke.json")
 

@@ -16,6 +16,8 @@ from study.paths import bed_folder
 from yade import O, Matrix3
 from yade_scripts import flow, scene
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 L = 4.0                   # the length scale; its square root and its 3/2 power are powers of two too
 STEPS = 600               # 0.12 t+ of flow at full strength: twelve refreshes
 

@@ -5,11 +5,14 @@ import shutil
 import time
 
 import numpy as np
+import pytest
 
 from study import results
 from study.paths import bed_folder, run_folder
 from tests.conftest import REPO
 from tests.test_failed_jobs import with_a_broken_bed
+
+pytestmark = [pytest.mark.yade, pytest.mark.slurm]   # starts YADE (and a one-node SLURM)
 
 SMOKE_RUNS = ("case5_P3.6_seed1", "case5_P0.71_seed1")
 LONG = "description case P_plus preset seed duration_t_plus ramp_t_plus checkpoint_t_plus\n" + "".join(

@@ -6,10 +6,13 @@ import os
 import re
 
 import numpy as np
+import pytest
 
 from tests import yade_env as Y
 from yade import O
 from yade_scripts import scene
+
+pytestmark = pytest.mark.yade   # starts YADE
 
 BED = os.path.join(Y.REPO_ROOT, "reference", "quick", "beds", "case5_seed1")
 PAGE = os.path.join(Y.REPO_ROOT, "docs", "physics.md")

@@ -12,6 +12,8 @@ from yade import O
 from yade_scripts import flow, scene
 from study.paths import bed_folder, run_folder
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 REFERENCE = os.path.join(os.path.dirname(__file__), "reference", "smoke.json")
 REST = rest.Criterion()      # a settled bed: the mean speed below the 99th percentile under REST.mean_speed u*
 CASE = units.case(5)

@@ -14,6 +14,8 @@ from tests import yade_env  # noqa: F401  (YADE importable)
 from tests.conftest import REPO
 from yade_scripts import flow
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 CASE = units.case(5)
 
 

@@ -13,6 +13,8 @@ from yade_scripts import scene
 
 from engines.contacts import Contacts, twist_slip_limit
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 
 def test_the_twist_slip_limit_is_the_hertz_full_slip_torque():
     """M = integral of mu p(rho) rho over the contact disc, p Hertzian, a = sqrt(R delta) with R = d/4."""

@@ -16,6 +16,8 @@ from study.declare import Study, run as declared
 from study.setups import BEDSETS as PRESETS
 from studies import pipeline
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 HEADER = "description case P_plus preset seed duration_t_plus ramp_t_plus"
 GOOD = "ok 5 3.6 'smoke' 1 1.5 0.5"
 PYTHON = "/usr/bin/python3"

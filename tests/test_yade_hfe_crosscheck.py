@@ -7,12 +7,15 @@ import os
 import re
 
 import numpy as np
+import pytest
 
 from tests import yade_env as Y
 from yade import O, pack, utils, Vector3, HydroForceEngine, ForceResetter
 
 from engines import concentration, coupling, profile
 from yade_scripts import scene
+
+pytestmark = pytest.mark.yade   # starts YADE
 
 LENGTH, WIDTH, HEIGHT = 6 * Y.D, 5 * Y.D, 20 * Y.D
 DZ = Y.D / 3

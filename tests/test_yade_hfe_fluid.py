@@ -15,6 +15,8 @@ from engines import brinkman, fluid1d
 from tests import yade_env  # noqa: F401  (YADE importable)
 from yade import O, HydroForceEngine
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 D, MU, RHO, S = 2e-4, 1e-3, 1000.0, 121.0
 TAU = MU * S
 CELLS = 101                                   # HydroForceEngine's nCell: CELLS - 1 interior velocity nodes

@@ -14,6 +14,8 @@ from yade_scripts import scene
 
 from engines import forces
 
+pytestmark = pytest.mark.yade   # starts YADE
+
 FLUID = forces.Fluid(Y.CASE.rho_fluid, Y.CASE.rho_fluid * Y.CASE.nu)
 MASS = Y.CASE.rho_grain * np.pi * Y.D ** 3 / 6
 TAU_SPIN = Y.CASE.rho_grain * Y.D ** 2 / (60 * FLUID.mu)

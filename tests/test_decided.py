@@ -1,0 +1,58 @@
+"""Runs decided, not cut: a held run continues its committed run bit for bit (studies/decided.py), and no claim
+takes a run whose state its criterion excludes (analysis/claims.py against the states analysis/steady.py gives
+each run directly)."""
+import re
+
+import numpy as np
+
+from analysis import claims, held, steady
+from study import paths
+from studies import decided, findings, table1
+from tests import synthetic
+
+
+def committed_pairs():
+    return [(c, h) for c, h, _ in held.pairs(decided.CUT + decided.CALIBRATION, decided.RUNS, paths.REFERENCE)
+            if c is not None and h is not None]
+
+
+def test_every_committed_held_run_starts_as_the_run_it_continues_bit_for_bit():
+    pairs = committed_pairs()
+    assert all(held.same_start(c, h) for c, h in pairs), [h.name for c, h in pairs if not held.same_start(c, h)]
+    assert all(h.series["t_plus"][-1] >= decided.CAP_T_PLUS - 0.05 for _, h in pairs)
+
+
+def test_same_start_holds_for_a_continuation_and_sees_one_sample_changed(tmp_path):
+    from study import runs as stored
+    cut = stored.load_run(synthetic.write_run(str(tmp_path), "quick", 5, 1.4, 0.01, duration=30.0, name="cut"))[0]
+    held_run = stored.load_run(synthetic.write_run(str(tmp_path), "quick", 5, 1.4, 0.01, duration=60.0, name="held"))[0]
+    assert held_run.series["t_plus"].size > cut.series["t_plus"].size and held.same_start(cut, held_run)
+    held_run.series["vt_plus"][5] = np.nextafter(held_run.series["vt_plus"][5], 1.0)
+    assert not held.same_start(cut, held_run)
+
+
+def direct_state(run, per_slip=False):
+    v = run.series["vt_plus"] / (claims.slip(run) if per_slip else 1.0)
+    return steady.steady(run.series["t_plus"], v, run.meta["params"]["ramp_t_plus"]).state
+
+
+def test_the_exponent_takes_exactly_the_runs_below_p10_that_are_steady():
+    runs = findings.loaded(paths.REFERENCE, table1.RUNS)
+    for per_slip in (False, True):
+        law = claims.power_law(runs, claims.Ordinate(per_slip=per_slip))
+        below = [r for r in runs if r.p_plus < 10]
+        states = [direct_state(r, per_slip) for r in below]
+        assert law.points == states.count("steady") and law.drifting == states.count("drifting")
+
+
+def test_the_trend_switch_counts_only_beds_whose_two_runs_are_decided():
+    runs = findings.loaded(paths.REFERENCE, table1.RUNS)
+    claim = claims.switch(runs, claims.Ordinate())
+    named = {int(s) for s in re.findall(r"seed (\d+):", claim.measured)}
+    at = lambda p: {r.meta["params"]["seed"]: direct_state(r) for r in runs if r.p_plus == p}   # noqa: E731
+    low, high = at(1.4), at(3.6)
+    decided_beds = {b for b in set(low) & set(high) if "drifting" not in (low[b], high[b])}
+    if len(decided_beds) >= 2:
+        assert named == decided_beds
+    else:
+        assert claim.verdict == claims.UNDECIDED and not named
