@@ -11,8 +11,8 @@ import os
 import numpy as np
 
 from analysis import beds, figures, steady
-from study import runs as stored
-from study.paths import bed_folder, run_folder
+from store import stored
+from store.paths import bed_folder, run_folder
 
 BASE = "quick"
 

@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-from study import results
+from store import results
 
 LANDED = (1e-3, 2e-2)      # the earliest beds' rest bounds: mean speed and largest speed, u*
 

@@ -14,7 +14,7 @@ import numpy as np
 from analysis import onset, shields, steady, thresholds
 from analysis.style import block, styled, subplots
 from engines import profile
-from study import runs as stored
+from store import stored
 
 OBSERVE_T_PLUS = onset.OBSERVE_T_PLUS        # the onset study's T_obs: the same sensitivity to a moving bed
 BED_MARKERS = ("o", "s", "^")

@@ -17,6 +17,10 @@ analysis/robustness.py judges every claim under each). Declared on 2026-12-23, b
   False counts every run's trend.
 - profile_floor: Fig. 5's two-segment fit uses the slices whose v/u0 exceeds it: 0 (every slice, default),
   1e-4 or 1e-3 (above the noise floor at the bottom of the bed).
+- paper_measure: the paper's measure, as its Fig. 4 appears to plot it: every run counts, resolved or not, with
+  the mean over the window at the end of its declared length (the last third of its 30 or 60 t+) floored at
+  its settling residual; its trend is falling where that value is the residual. n, the decades and the switch
+  are then judged on every run.
 """
 from dataclasses import dataclass, replace
 
@@ -36,6 +40,7 @@ class Choices:
     floor: str = "resolved"
     switch_decided: bool = True
     profile_floor: float = 0.0
+    paper_measure: bool = False
 
     def __post_init__(self):
         for field, value, allowed in (("rule", self.rule, RULES), ("floor", self.floor, FLOORS),
@@ -52,7 +57,8 @@ VARIANTS = (("the trend test", Choices(rule="test")),
             ("decades floored at the settling residual", Choices(floor="settling residual")),
             ("switch over every run", Choices(switch_decided=False)),
             ("Fig. 5 above 1e-4 u0", Choices(profile_floor=1e-4)),
-            ("Fig. 5 above 1e-3 u0", Choices(profile_floor=1e-3)))
+            ("Fig. 5 above 1e-3 u0", Choices(profile_floor=1e-3)),
+            ("the paper's measure (every run, floored at its settling residual)", Choices(paper_measure=True)))
 TESTED_AS = {"steady": "steady", "locked": "locked", "locking": "drifting", "accelerating": "drifting",
              "undecided": "drifting"}
 
@@ -64,6 +70,8 @@ def read(t, v, ramp_t_plus, choices=DEFAULT):
         s = steady.steady(t, v, ramp_t_plus, window=choices.window)
     except ValueError:                       # the run ends before its window holds enough samples
         return steady.Steady(np.nan, np.nan, np.nan, np.nan, steady.settling_residual(t, v), tested="drifting")
+    if choices.paper_measure:
+        return replace(s, value=max(s.value, s.initial), tested="steady")
     if choices.rule == "test":
         d = decide.decide(t, v, ramp_t_plus, choices.window)
         s = replace(s, tested=TESTED_AS[d.state])

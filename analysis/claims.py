@@ -162,12 +162,18 @@ def _bootstrapped(beds):
     n, c, c3 = _line(points)
     rng = np.random.default_rng(SEED)
     keys = sorted(beds)
+    sizes = [len(beds[k]) for k in keys]
+    starts = np.cumsum([0] + sizes[:-1])
+    x, y = np.log(np.array([pt for k in keys for pt in beds[k]]).T)
     draws = []
-    for _ in range(BOOTSTRAP):
-        chosen = [beds[keys[k]] for k in rng.integers(len(keys), size=len(keys))]
-        sample = [b[i] for b in chosen for i in rng.integers(len(b), size=len(b))]
-        if len({p for p, _ in sample}) >= 2:
-            draws.append(_line(sample))
+    for _ in range(BOOTSTRAP):        # beds, then each drawn bed's runs: the generator's calls in that order
+        idx = np.concatenate([starts[k] + rng.integers(sizes[k], size=sizes[k])
+                              for k in rng.integers(len(keys), size=len(keys))])
+        xs, ys = x[idx], y[idx]
+        if xs.max() > xs.min():       # two distinct P+ at least
+            dx = xs - xs.mean()
+            slope = np.dot(dx, ys - ys.mean()) / np.dot(dx, dx)
+            draws.append((slope, np.exp(ys.mean() - slope * xs.mean()), np.exp(np.mean(ys - 3.0 * xs))))
     d = np.array(draws)
     n_band, c3_band = (tuple(float(x) for x in np.percentile(d[:, k], [2.5, 97.5])) for k in (0, 2))
     return Fit(float(n), n_band, float(c), float(c3), c3_band, len(points), 0)

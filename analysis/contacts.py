@@ -9,7 +9,7 @@ every bed, so a ratio is the contacts' effect, not the bed-to-bed spread; its 95
 combines the two runs' standard errors.
 """
 from analysis import sensitivity, steady
-from study import runs as stored
+from store import stored
 from analysis.style import block
 
 TITLE = "Case 5 contacts: ratio to the base run (twisting: to the linear law's)"

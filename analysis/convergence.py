@@ -1,7 +1,7 @@
 """How the steady top-layer velocity converges with the cell's area, and its value at the paper's
 domain under three models of the size effect.
 
-Two ladders of Case 5 bed sets at the quick depth, each of beds built one way (study/setups.py): real
+Two ladders of Case 5 bed sets at the quick depth, each of beds built one way (store/setups.py): real
 contacts throughout (quick, cell20, and cell40real: its 960 d^2 beds settled with real contacts on the
 large beds' step, contacts remade) and pre-settled soft (quicksoft, cell20soft, cell40, cell80: grains
 100 times softer on a 10 times longer step until at rest, then stiffened; 1-2 % denser, docs/physics.md).
@@ -24,7 +24,7 @@ import numpy as np
 from scipy import stats
 
 from analysis import figures, reference
-from study import setups
+from store import setups
 from analysis.style import save, styled, subplots
 
 LADDERS = (("settled with the real contacts", ("quick", "cell20", "cell40real")),

@@ -19,8 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis import decide, reference, shields
-from analysis.style import block, styled, subplots
-from study import runs as stored
+from analysis.style import block, finish, styled, subplots
+from store import stored
 
 MIN_THETAS = 4            # three parameters and one degree of freedom
 BOOTSTRAP = 1000
@@ -123,35 +123,36 @@ def _cell(r):
     return f"{d.value:.2g} ({d.state})" if d.state != "locked" else "0 (locked)"
 
 
-def markdown(found, missing):
+def flux_table(found):
     lines = ["| d, mm | theta | beds: q* over the last third (state) |", "|---|---|---|"]
     for d_mm, sized in by_size(found).items():
-        thetas = sorted({r["theta"] for r in sized})
-        for theta in thetas:
-            beds = [r for r in sized if r["theta"] == theta]
-            cells = "; ".join(f"seed {r['seed']}: {_cell(r)}" for r in beds)
+        for theta in sorted({r["theta"] for r in sized}):
+            cells = "; ".join(f"seed {r['seed']}: {_cell(r)}" for r in sized if r["theta"] == theta)
             lines.append(f"| {d_mm:g} | {theta:g} | {cells} |")
+    return lines
+
+
+def threshold_row(d_mm, sized):
+    """A size's row of the threshold table: theta_c and b with their intervals, against the experiments."""
+    law = threshold(sized)
+    if law is None:
+        return f"| {d_mm:g} | fewer than {MIN_THETAS} thetas with a steady flux | - | {sum(map(fitted, sized))} | - | - |"
+    lo, hi = law.interval
+    return (f"| {d_mm:g} | {law.theta_c:.3f} ({lo:.3f}-{hi:.3f}) | {law.b:.2f} ({law.b_interval[0]:.2f}-"
+            f"{law.b_interval[1]:.2f}) | {law.points}, {law.beds} | {shields.laminar_text(lo, hi)} | "
+            f"{reference.laminar_verdict(lo, hi, reference.REGIME_NOT_STATED)[0][1]} |")
+
+
+def markdown(found, missing):
     b, pm = reference.LOBKOVSKY_FLUX_EXPONENT
-    lines += ["", "theta_c from q* = a (theta - theta_c)^b, b free, over the steady fluxes above zero (95 %: bootstrap "
-              "over beds and, within them, thetas), against the laminar experiments:", "",
-              f"| d, mm | theta_c | b (Lobkovsky et al. 2008: {b:g} ± {pm:g}) | fluxes, beds | laminar experiments | "
-              "Rice et al. (2017), regime not stated |",
-              "|---|---|---|---|---|---|"]
-    for d_mm, sized in by_size(found).items():
-        law = threshold(sized)
-        if law is None:
-            lines.append(f"| {d_mm:g} | fewer than {MIN_THETAS} thetas with a steady flux | - | "
-                         f"{sum(map(fitted, sized))} | - | - |")
-            continue
-        lo, hi = law.interval
-        lines.append(f"| {d_mm:g} | {law.theta_c:.3f} ({lo:.3f}-{hi:.3f}) | {law.b:.2f} ({law.b_interval[0]:.2f}-"
-                     f"{law.b_interval[1]:.2f}) | {law.points}, {law.beds} | {shields.laminar_text(lo, hi)} | "
-                     f"{reference.laminar_verdict(lo, hi, reference.REGIME_NOT_STATED)[0][1]} |")
-    lines += stored.left_out(missing)
-    return "\n".join(lines) + "\n"
+    head = ["", "theta_c from q* = a (theta - theta_c)^b, b free, over the steady fluxes above zero (95 %: bootstrap "
+            "over beds and, within them, thetas), against the laminar experiments:", "",
+            f"| d, mm | theta_c | b (Lobkovsky et al. 2008: {b:g} ± {pm:g}) | fluxes, beds | laminar experiments | "
+            "Rice et al. (2017), regime not stated |", "|---|---|---|---|---|---|"]
+    rows = [threshold_row(d_mm, sized) for d_mm, sized in by_size(found).items()]
+    return "\n".join(flux_table(found) + head + rows + stored.left_out(missing)) + "\n"
 
 
-@styled
 def for_diagram(found):
     """[(d_mm, R*, theta_c, interval)] of each size whose threshold can be fitted, for the Shields diagram."""
     out = []
@@ -162,6 +163,7 @@ def for_diagram(found):
     return out
 
 
+@styled
 def figure(found):
     """q* against theta for each size (open: a bed at rest, drawn at the axis' floor), with its fit."""
     fig, ax = subplots(figsize=(4.2, 3.4))
@@ -178,12 +180,7 @@ def figure(found):
             theta = np.linspace(law.theta_c * 1.001, max(r["theta"] for r in sized), 100)
             ax.plot(theta, law.a * (theta - law.theta_c) ** law.b, "-", color=colour, lw=0.8,
                     label=f"fit, theta_c = {law.theta_c:.3f}")
-    ax.set_yscale("log")
-    ax.set_xlabel("$\\theta$")
-    ax.set_ylabel("$q^*$ (open: at rest)")
-    ax.legend(fontsize=5)
-    fig.tight_layout()
-    return fig
+    return finish(fig, ax, "$\\theta$", "$q^*$ (open: at rest)", yscale="log", legend=5)
 
 
 def report(declared, root, out):

@@ -6,8 +6,8 @@ import numpy as np
 
 from analysis import decide, steady
 from analysis.style import block, styled, subplots
-from study import runs as stored
-from study.paths import run_folder
+from store import stored
+from store.paths import run_folder
 
 LATE_WINDOWS = ((100.0, 200.0), (200.0, 300.0))   # a held run's windows once its flow has long developed
 

@@ -12,7 +12,7 @@ import numpy as np
 from analysis import reference, shields, steady, thresholds
 from analysis.style import block, styled, subplots
 from engines import measures
-from study import runs as stored
+from store import stored
 
 OBSERVE_T_PLUS = 40.0     # T_obs of the onset runs; the longer watch holds its theta longer
 # the criterion's count of grains through the plane, and two stricter readings of it (declared on 2026-12-23)

@@ -13,7 +13,7 @@ import numpy as np
 
 from analysis.style import save, styled, subplots
 from analysis import reference
-from study import results
+from store import results
 from engines import brinkman, profile
 
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis import claims, robustness, style
-from study import runs as stored, setups
+from store import setups, stored
 from analysis.style import styled, subplots
 
 # (name, the run columns it changes, what it reads): "base" is the package's default; "lowering" combines the
@@ -128,7 +128,7 @@ def read_by(ordinate, runs):
 
 
 def grouped(declared, root):
-    """({reading: [Run]} of the declared runs complete under ``root``, the declared runs not complete)."""
+    """({reading: [StoredRun]} of the declared runs complete under ``root``, the declared runs not complete)."""
     found, _ = stored.of_declared(declared, root)
     groups = {}
     for run in found:
@@ -140,7 +140,7 @@ def grouped(declared, root):
 
 
 def by_reading(runs):
-    """{reading: [Run]} of ``runs``."""
+    """{reading: [StoredRun]} of ``runs``."""
     out = {}
     for run in runs:
         out.setdefault(reading_of(run.meta["params"]), []).append(run)
@@ -290,7 +290,7 @@ def pending(declared, found, where):
 
 @dataclass(frozen=True)
 class Judged:
-    groups: dict          # {reading: [Run]} on the quick beds
+    groups: dict          # {reading: [StoredRun]} on the quick beds
     missing: list         # the quick-bed runs declared and not complete
     cross: list           # the complete runs across the six cases
     deep: list            # the complete runs on the deep bed

@@ -1,6 +1,6 @@
 """The steady top-layer velocity of each run of a study, with its state (analysis/steady.py)."""
 from analysis import figures
-from study import runs as stored
+from store import stored
 
 
 def markdown(found, missing):

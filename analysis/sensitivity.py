@@ -7,8 +7,8 @@ change of its numerical parameters changes little; "within 2x" tests that claim 
 """
 from analysis.style import block, styled, subplots
 from analysis import figures, reference, steady
-from study import runs as stored
-from study.paths import run_folder
+from store import stored
+from store.paths import run_folder
 
 FACTOR = reference.INSENSITIVITY_FACTOR     # the paper: "a factor of two" changes little
 
@@ -50,6 +50,11 @@ def markdown(out, missing):
         lines.append(f"| {r['variant']} | {r['p_plus']:g} | {r['value']:.3g} +- {r['stderr']:.2g} | {r['base']:.3g} +- "
                      f"{r['base_stderr']:.2g} | {r['ratio']:.3g} | {within + r['flag']} |"
                      f" {r['wall_s']:.0f} |")
+    inside = [1 / FACTOR <= r["ratio"] <= FACTOR for r in out]
+    outside = [f"{r['variant']} at P+ = {r['p_plus']:g} ({r['ratio']:.3g}{r['flag']})" for r, ok in zip(out, inside) if not ok]
+    lines += ["", f"The paper's claim, results that change little under a factor of two: {sum(inside)} of {len(out)} "
+              f"ratios lie within a factor {FACTOR:g} of the base run" + (f"; outside it: {', '.join(outside)}." if outside
+                                                                         else ".")]
     lines += stored.left_out(missing)
     return "\n".join(lines) + "\n"
 

@@ -14,7 +14,7 @@ import numpy as np
 from scipy import optimize
 
 from analysis import reference, steady
-from study import runs as stored
+from store import stored
 from analysis.style import block, styled, subplots
 from engines import units
 

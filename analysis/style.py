@@ -26,6 +26,17 @@ def subplots(*args, figsize=None, **kwargs):
     return fig, fig.subplots(*args, **kwargs)
 
 
+def finish(fig, ax, xlabel, ylabel, xscale="linear", yscale="linear", legend=6):
+    """The axes' scales and labels, a legend of ``legend`` points, the layout tightened: the figure."""
+    ax.set_xscale(xscale)
+    ax.set_yscale(yscale)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=legend)
+    fig.tight_layout()
+    return fig
+
+
 def save(fig, folder, name):
     """Write fig as folder/name.png and .pdf, each atomically; folder None: nothing (a report regenerated for
     its numbers alone)."""

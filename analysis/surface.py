@@ -20,8 +20,8 @@ import numpy as np
 from scipy import stats
 
 from analysis import reference
-from study import results
-from analysis.style import save, styled, subplots
+from store import results
+from analysis.style import finish, save, styled, subplots
 from engines import units
 
 TAIL_QUANTILE = 0.8        # the tail above this quantile of the pooled column tops is fitted
@@ -130,12 +130,7 @@ def figure(out):
     ax.fill_between(grid, [highest_quantile(out["fit"], k, 0.05) for k in n],
                     [highest_quantile(out["fit"], k, 0.95) for k in n], color="0.85", lw=0, label="5-95 %")
     ax.axvline(out["paper_area_d2"], color="C3", ls=":", lw=1, label="the paper's domain")
-    ax.set_xscale("log")
-    ax.set_xlabel("cell area, $d^2$ (columns)")
-    ax.set_ylabel("highest top - mean top, $d$")
-    ax.legend(fontsize=6)
-    fig.tight_layout()
-    return fig
+    return finish(fig, ax, "cell area, $d^2$ (columns)", "highest top - mean top, $d$", xscale="log")
 
 
 def report(root, out, case=5):

@@ -10,7 +10,7 @@ marked on a figure of v_t+(t+).
 """
 import numpy as np
 
-from study import runs as stored
+from store import stored
 from analysis.style import block, styled, subplots
 from engines import sweeps
 

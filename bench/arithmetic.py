@@ -25,7 +25,7 @@ import subprocess
 import sys
 
 from engines import arithmetic
-from study import paths, results
+from store import paths, results
 
 NO_AVX2 = dict(NPY_DISABLE_CPU_FEATURES="AVX512F AVX512CD AVX512_SKX AVX2 FMA3 AVX F16C",
                GLIBC_TUNABLES="glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-AVX512F", OPENBLAS_CORETYPE="Prescott")
@@ -52,7 +52,7 @@ print(json.dumps(dict(pinned=arithmetic.pinned(), ops={k: x.tobytes().hex() for 
 """
 STRETCH = """
 import json, time
-from study import paths
+from store import paths
 from yade_scripts import flow, scene
 from engines import units
 from yade import O

@@ -36,7 +36,7 @@ STUDY_RUNS = 41                               # 6 cases x 6 P+, and five more at
 def measure(cycles):
     """In this process (its OMP_NUM_THREADS): [{threads, n, bare and coupled us/sphere-step, coupling ms/step}]."""
     from bench import coupling as bench
-    from study.paths import bed_folder
+    from store.paths import bed_folder
     from yade import O
     bed_dir = bed_folder(os.path.join(REPO, "results"), "quick", 5, 1)
     rows = []
@@ -75,12 +75,12 @@ def main(argv):
     if a.measure:
         print("ROWS " + json.dumps(measure(a.cycles)), flush=True)
         return 0
-    from study import results
+    from store import results
     commit, machine = results.git_commit(), results.machine()
     rows = []
     for k in range(a.rounds):
         for t in (THREADS if k % 2 == 0 else THREADS[::-1]):
-            from study.paths import script_env
+            from store.paths import script_env
             env = script_env(OMP_NUM_THREADS=str(t))
             out = subprocess.run(["/usr/bin/python3", os.path.abspath(__file__), "--measure", "--cycles", str(a.cycles)],
                                  env=env, capture_output=True, text=True, check=True, cwd=REPO)

@@ -28,12 +28,12 @@ import sys
 import time
 
 from yade_scripts import flow, scene  # noqa: E402  (imports YADE)
-from study import paths  # noqa: E402
-from study.paths import bed_folder, run_folder  # noqa: E402
+from store import paths  # noqa: E402
+from store.paths import bed_folder, run_folder  # noqa: E402
 from yade import O, HydroForceEngine, utils  # noqa: E402
 import numpy as np  # noqa: E402
 
-from study import results  # noqa: E402
+from store import results  # noqa: E402
 from engines import concentration, coupling, profile, units  # noqa: E402
 
 CASE = units.case(5)

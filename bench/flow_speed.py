@@ -20,12 +20,12 @@ import statistics
 import subprocess
 import sys
 
-from study import paths, results
+from store import paths, results
 
 ONE = """
 import json, time
 from engines import units
-from study import results
+from store import results
 from yade_scripts import flow, scene
 from yade import O
 case = units.case(5)

@@ -75,7 +75,7 @@ def main(argv):
     if a.one:
         measure(a.scenes[0], a.steps)
         return 0
-    from study.paths import script_env
+    from store.paths import script_env
     env = script_env(OMP_NUM_THREADS=str(a.threads))
     return max(subprocess.call([sys.executable, __file__, s, "--steps", str(a.steps), "--one"], env=env)
                for s in a.scenes)

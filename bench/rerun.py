@@ -7,7 +7,7 @@ scene when the reference holds it (else, or with ``--rebuild-bed``, on a bed bui
 seed, which is then compared with the committed scene bit for bit where there is one), into a
 work folder, and says which comparison applies:
 - bitwise: every column of timeseries.csv equal, bit for bit, which must hold with the same
-  arithmetic (study/results.py same_arithmetic), one thread, and no change under engines/ or
+  arithmetic (store/results.py same_arithmetic), one thread, and no change under engines/ or
   yade_scripts/ since the reference's commit;
 - statistical otherwise: the steady v_t+ must agree within SPREAD_SIGMAS bed-to-bed spreads,
   the relative spread of the reference's runs of the same case and P+ on several beds, or
@@ -25,7 +25,7 @@ import tempfile
 import numpy as np
 
 from analysis import figures  # noqa: E402
-from study import archive, paths, results, runs as stored  # noqa: E402
+from store import archive, paths, results, stored  # noqa: E402
 from studies import pipeline  # noqa: E402
 
 PHYSICS = ("engines", "yade_scripts")

@@ -3,7 +3,7 @@
     /usr/bin/python3 -m studies list
     ./run_all.sh STUDY [--from-reference] [--figures-only] [--scheduler slurm]   (studies/__main__.py)
 
-A file of this folder that defines STUDY (a study/declare.py Study) is a study: nothing else registers it. Its
+A file of this folder that defines STUDY (a store/declare.py Study) is a study: nothing else registers it. Its
 table yade_scripts/NAME.table is written from the declaration when it first runs, and its page
 docs/studies/NAME.md on its first ``report --docs`` (studies/pipeline.py). A table file of one's own
 (FILE.table) is a study too: its lines run as they are, reported run by run.
@@ -33,7 +33,7 @@ NAMES = discovered()
 def from_table(path):
     """An ad-hoc study of a table file's lines, named after the file, its report the runs' steady values."""
     from analysis import runs_table
-    from study import declare, tables
+    from store import declare, tables
     runs = tuple(declare.Run(r["description"], {k: v for k, v in r.items() if k != "description"})
                  for r in tables.read(path))
     return declare.Study(os.path.basename(path)[:-len(".table")], f"the runs of {path}", runs,

@@ -19,7 +19,7 @@ import argparse
 import os
 import sys
 
-from study import declare, paths, results
+from store import declare, paths, results
 from studies import NAMES, all_studies, pipeline, slurm, study
 
 

@@ -4,9 +4,9 @@ import glob
 import os
 import statistics
 
-from study import paths, results, runs as stored
-from study.declare import Study
-from studies import cessation, decided, ensemble, flux, onset, quick, readings as readings_study, sensitivity, shields, table1
+from store import paths, results, stored
+from store.declare import Study
+from studies import cessation, decided, ensemble, flux, onset, quick, readings, sensitivity, shields, table1
 
 PAPER_SPHERES = 136_000       # the paper's domain for Case 5 (studies/paper.py's largest bed set)
 PAPER_STEPS = 100.0 / 2e-4    # a paper run: 100 t+ at the collision step
@@ -103,10 +103,10 @@ def paper_run(m):
             f"the sphere count (memory).")
 
 
-RUN_GROUPS = (("quick, ensemble, readings", quick.RUNS + ensemble.RUNS + readings_study.ON_QUICK_BEDS),
+RUN_GROUPS = (("quick, ensemble, readings", quick.RUNS + ensemble.RUNS + readings.ON_QUICK_BEDS),
               ("shields", shields.RUNS), ("onset", onset.RUNS), ("cessation", cessation.RUNS),
-              ("table1, readings across the cases (study beds)", table1.RUNS + readings_study.ACROSS),
-              ("readings on the deep bed (depth32)", readings_study.DEEP),
+              ("table1, readings across the cases (study beds)", table1.RUNS + readings.ACROSS),
+              ("readings on the deep bed (depth32)", readings.DEEP),
               ("sensitivity (quick beds and two larger)", sensitivity.RUNS),
               ("decided: runs held to 300 t+ from t+ = 0", decided.RUNS), ("flux (onset beds, 320 t+)", flux.RUNS))
 

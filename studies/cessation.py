@@ -6,8 +6,8 @@ import math
 
 from analysis import cessation
 from engines import profile, units
-from study import setups
-from study.declare import Study, run
+from store import setups
+from store.declare import Study, run
 from studies import onset
 from studies.shields import refresh, u_star
 
@@ -18,9 +18,9 @@ SEEDS = onset.SEEDS
 RAMP_T_PLUS = setups.bedset("shields").domain.ramp_t_plus
 
 
-def duration(theta, step, steps):
+def duration(theta, step, steps, step_t_plus=STEP_T_PLUS):
     """A run's length: to the end of its last step (engines/profile.py step_ends), on the 0.1 t+ sampling grid."""
-    end = profile.step_ends(RAMP_T_PLUS, step / theta, STEP_T_PLUS)[steps - 1]
+    end = profile.step_ends(RAMP_T_PLUS, step / theta, step_t_plus)[steps - 1]
     return math.ceil(end * 10 - 1e-6) / 10
 
 

@@ -2,7 +2,7 @@
 re-settled) with Young's modulus 10-1000 times the step's, friction 0.3 and 0.7, restitution 0.3 and 0.9, and
 YADE's linear law without and with a slip-limited twist, each against the default bed's run."""
 from analysis import contacts
-from study.declare import Study, run
+from store.declare import Study, run
 
 P_PLUS = (3.6, 1.4)
 # (name, young_factor, friction, restitution, law, twist)

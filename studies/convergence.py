@@ -3,8 +3,8 @@ cells (1 595 to 25 522 spheres), beds 12 d and 14.5 d (the paper's 32 wall units
 and settled with real contacts, against the quick cell; fitted by three models of the size effect and taken
 to the paper's domain (analysis/convergence.py)."""
 from analysis import convergence
-from study import runs as stored
-from study.declare import Study, run
+from store import stored
+from store.declare import Study, run
 from studies import ensemble, quick, settling
 
 # (bed set, seeds, P+): the committed ladders first, in the order they were run

@@ -5,9 +5,9 @@ each is, bit for bit, the committed run it continues (tests/test_decided.py); th
 first window's value stands beside the decided one. Beside them, the quick beds' runs far from the threshold
 (P+ >= 7), held as long, on which the test's false alarms are counted (analysis/decide.py calibration). The cap
 and both sets were declared on 2026-12-23, before the runs."""
-from analysis import held as held_runs
-from study.declare import Run, Study
-from study.runs import of_declared
+from analysis import held
+from store.declare import Run, Study
+from store.stored import of_declared
 from studies import ensemble, quick, table1
 
 CAP_T_PLUS = 300.0
@@ -15,7 +15,7 @@ BELOW_P_PLUS = 2.0          # where the first window's verdicts move with the an
 FAR_P_PLUS = 7.0            # where no trend is expected once the ramp ends
 
 
-def held(r):
+def held_to_cap(r):
     """The run ``r`` on its bed, held to the cap (named with its bed set: table1 and quick share descriptions)."""
     return Run(f"{r.bedset}_{r.description}_to{CAP_T_PLUS:g}", dict(r.params, duration_t_plus=CAP_T_PLUS))
 
@@ -27,8 +27,8 @@ def far_short(root):
 
 CUT = tuple(r for s in (quick, ensemble, table1) for r in s.RUNS if r.params["P_plus"] < BELOW_P_PLUS)
 CALIBRATION = tuple(r for s in (quick, ensemble) for r in s.RUNS if r.params["P_plus"] >= FAR_P_PLUS)
-RUNS = tuple(held(r) for r in CUT + CALIBRATION)
+RUNS = tuple(held_to_cap(r) for r in CUT + CALIBRATION)
 STUDY = Study("decided", f"the runs below P+ = {BELOW_P_PLUS:g} of table1, quick and ensemble held to "
               f"{CAP_T_PLUS:g} t+, each state decided; the quick beds' runs at P+ >= {FAR_P_PLUS:g} as long, to "
               f"calibrate the test", RUNS,
-              lambda root, out: held_runs.report(CUT + CALIBRATION, RUNS, far_short(root), root, out))
+              lambda root, out: held.report(CUT + CALIBRATION, RUNS, far_short(root), root, out))

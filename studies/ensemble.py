@@ -1,6 +1,6 @@
 """The quick study on beds of seeds 2 and 3: with the quick study's runs, every figure and fit of Case 5
 carries the bed-to-bed spread of three beds."""
-from study.declare import Study
+from store.declare import Study
 from studies import figures_of_the_paper
 from studies.quick import case5_runs
 

@@ -2,8 +2,9 @@
 (analysis/figures.py, analysis/report.py): the report of smoke, quick, ensemble, table1 and paper."""
 import os
 
-from analysis import figures, report as claims_report, style, table1
-from study import results, runs as stored
+import analysis.report
+from analysis import figures, style, table1
+from store import results, stored
 
 
 def make(name, declared, root, out):
@@ -18,7 +19,7 @@ def make(name, declared, root, out):
     cases = table1.rows(runs)
     if out is not None:
         results.atomic_write(os.path.join(out, "table1.csv"), table1.csv_text(cases))
-    return {"report": claims_report.report(name, runs, missing), "table1": table1.markdown(cases)}
+    return {"report": analysis.report.report(name, runs, missing), "table1": table1.markdown(cases)}
 
 
 def report(name, *studies):

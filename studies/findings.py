@@ -5,15 +5,22 @@ import functools
 import numpy as np
 
 from engines import units
-from analysis import bed_methods, cessation, claims, convergence, exponent, figures, flux, onset, readings, reference, robustness
-from analysis import sensitivity, shields
-from analysis import thresholds as thresholds_of
-from analysis import contacts as contact_ratios
-from study import paths, runs as stored
-from study.declare import Study
-from studies import contacts, ensemble, quick, readings as readings_study, settling, sweeps, table1
-from studies import cessation as cessation_study, onset as onset_study, shields as shields_study
-from studies import convergence as convergence_study, flux as flux_study
+from analysis import bed_methods, cessation, claims, contacts, convergence, exponent, figures, flux, onset, readings
+from analysis import reference, robustness, sensitivity, shields, thresholds
+from store import paths, stored
+from store.declare import Study
+import studies.cessation
+import studies.contacts
+import studies.convergence
+import studies.ensemble
+import studies.flux
+import studies.onset
+import studies.quick
+import studies.readings
+import studies.settling
+import studies.shields
+import studies.sweeps
+import studies.table1
 
 VT = claims.Ordinate()
 P36 = reference.GYR_SCHMID_P_PLUS
@@ -45,15 +52,15 @@ def span(values, spec):
 
 def headline(root):
     """v_t+ at P+ = 3.6 of Case 5 on every set-up, over the paper's 0.25."""
-    quick_runs = loaded(root, quick.RUNS, ensemble.RUNS)
+    quick_runs = loaded(root, studies.quick.RUNS, studies.ensemble.RUNS)
     rows = ["| set-up | beds | steady v_t+ at P+ = 3.6, mean (95 % over beds) | over the paper's 0.25 |",
             "|---|---|---|---|"]
     for name, runs in (("quick cell, 10 x 6 d, 6 d deep (quick, ensemble)", quick_runs),
-                       ("12 x 8 d, 8 d deep (table1)", loaded(root, table1.RUNS))):
+                       ("12 x 8 d, 8 d deep (table1)", loaded(root, studies.table1.RUNS))):
         values = [VT.steady(r).value for r in at(runs)]
         if values:
             rows.append(f"| {name} | {len(values)} | {interval_text(values)} | {np.mean(values) / reference.VT_AT_GYR_SCHMID:.2g} |")
-    runs = loaded(root, convergence_study.RUNS, quick.RUNS, ensemble.RUNS, settling.RUNS)
+    runs = loaded(root, studies.convergence.RUNS, studies.quick.RUNS, studies.ensemble.RUNS, studies.settling.RUNS)
     for title, sets in convergence.LADDERS:
         pts, _ = convergence.points(runs, P36, sets)
         models = convergence.fits(pts) if pts else "no runs"
@@ -71,7 +78,7 @@ def headline(root):
 @functools.lru_cache(maxsize=4)
 def judged_readings(root):
     """The readings study's runs under ``root``, judged (the verdicts, the abstract and the matrix read them)."""
-    return readings.judge_all(readings_study.ON_QUICK_BEDS, root, readings_study.ACROSS_DECLARED, readings_study.DEEP)
+    return readings.judge_all(studies.readings.ON_QUICK_BEDS, root, studies.readings.ACROSS_DECLARED, studies.readings.DEEP)
 
 
 @functools.lru_cache(maxsize=4)
@@ -82,7 +89,7 @@ def robust_of(root):
 def table1_judge(root, cross):
     """judge(ordinate) of table1's runs (the study beds, six cases, 60 t+), its cross-case claim over the base
     reading's runs among ``cross``."""
-    runs = loaded(root, table1.RUNS)
+    runs = loaded(root, studies.table1.RUNS)
     base = readings.read_by(VT, readings.by_reading(cross).get("base", []))
     return lambda o: claims.judge(runs, o, base)
 
@@ -106,9 +113,9 @@ def verdicts(root):
     ends = (scatter_line(table), bed_scatter_line(judged.cross), most_line(table)) if table else ()
     lines += [part for line in ends if line for part in ("", line)]
     complete = {run.name for run in judged.cross + judged.deep}
-    to_run = len(judged.missing) + sum(r.description not in complete for r in readings_study.ACROSS + readings_study.DEEP)
+    to_run = len(judged.missing) + sum(r.description not in complete for r in studies.readings.ACROSS + studies.readings.DEEP)
     lines += ["", readings.combination_rule(groups)] if groups else []
-    lines += ["", f"{len(readings_study.RUNS) - to_run} of the readings study's {len(readings_study.RUNS)} runs are "
+    lines += ["", f"{len(studies.readings.RUNS) - to_run} of the readings study's {len(studies.readings.RUNS)} runs are "
                   f"complete ({to_run} to run); a reading's row counts only its complete runs."]
     return "\n".join(lines)
 
@@ -160,7 +167,7 @@ def most_line(table):
 
 def fig4(root):
     """table1's fit of v_t+ = C P+^n over all cases, and Case 5's local slopes on the quick beds."""
-    law = claims.power_law(loaded(root, table1.RUNS), VT)
+    law = claims.power_law(loaded(root, studies.table1.RUNS), VT)
     lines = []
     if law is not None:
         lines.append(f"table1, all cases, the steady resolved runs below P+ = 10: n = {law.n:.2f} "
@@ -169,7 +176,7 @@ def fig4(root):
                      f"); the paper's 3 {'lies inside' if law.n_interval[0] <= 3 <= law.n_interval[1] else 'lies outside'}.")
         lines += ["", exponent_table(root)]
     means = {}
-    for r in loaded(root, quick.RUNS, ensemble.RUNS):
+    for r in loaded(root, studies.quick.RUNS, studies.ensemble.RUNS):
         s = VT.steady(r)
         if s.state == "steady":
             means.setdefault(r.p_plus, []).append(s.value)
@@ -183,9 +190,9 @@ def fig4(root):
 
 def exponent_table(root):
     """n of table1 (v_t+ and v/u0) and of the quick beds, with its intervals three ways (analysis/exponent.py)."""
-    sets = (("table1, v_t+", loaded(root, table1.RUNS), VT),
-            ("table1, v/u0", loaded(root, table1.RUNS), claims.Ordinate(per_slip=True)),
-            ("quick and ensemble, v_t+", loaded(root, quick.RUNS, ensemble.RUNS), VT))
+    sets = (("table1, v_t+", loaded(root, studies.table1.RUNS), VT),
+            ("table1, v/u0", loaded(root, studies.table1.RUNS), claims.Ordinate(per_slip=True)),
+            ("quick and ensemble, v_t+", loaded(root, studies.quick.RUNS, studies.ensemble.RUNS), VT))
     found = [(label, exponent.exponent(runs, o)) for label, runs, o in sets]
     return "\n".join([exponent.HEADER] + [exponent.markdown(e, label) for label, e in found if e is not None])
 
@@ -193,7 +200,7 @@ def exponent_table(root):
 def stop_heights(root):
     """Fig. 6 where it can be tested: Case 5 at P+ = 3.6, the base reading, on every committed bed deeper than the
     paper's 28 wall units (the convergence study's deeper beds), each bed by the readings' criterion."""
-    runs = [r for r in at(loaded(root, convergence_study.RUNS)) if r.bed_depth_plus >= reference.VANISH_HEIGHT_PLUS]
+    runs = [r for r in at(loaded(root, studies.convergence.RUNS)) if r.bed_depth_plus >= reference.VANISH_HEIGHT_PLUS]
     if not runs:
         return "No committed bed is deeper than the paper's 28 wall units: Fig. 6 is not testable on the runs."
     rows = ["| bed | bed depth H+ | grains nearly stop below y+ + H+ = | that is, below the top by | "
@@ -214,8 +221,8 @@ def stop_heights(root):
 def deep_readings(root):
     """The height of rest of every model the readings study has run on its deep bed, the base reading first, and
     where its Fig. 5 slope changes there (the claim judges that on the quick beds)."""
-    deep = readings.by_reading(stored.of_declared(readings_study.DEEP, root)[0])
-    found = [(name, deep[name][0]) for name in readings_study.DEEP_MODELS if name in deep]
+    deep = readings.by_reading(stored.of_declared(studies.readings.DEEP, root)[0])
+    found = [(name, deep[name][0]) for name in studies.readings.DEEP_MODELS if name in deep]
     if not found:
         return []
     parts = []
@@ -225,8 +232,8 @@ def deep_readings(root):
                      f"{100 * claims.break_fraction(r):.0f} % of the depth)")
     slice_plus = np.median(np.diff(np.sort(found[0][1].profiles["y_plus"])))
     edge = reference.VANISH_HEIGHT_PLUS / claims.READ_OFF
-    return ["", f"On the readings' deep bed ({readings_study.DEEP_BEDSET}, seed 1, P+ = {P36:g}), by model: "
-            + ", ".join(parts) + f"; {len(found)} of {len(readings_study.DEEP_MODELS)} models run there. A height of rest "
+    return ["", f"On the readings' deep bed ({studies.readings.DEEP_BEDSET}, seed 1, P+ = {P36:g}), by model: "
+            + ", ".join(parts) + f"; {len(found)} of {len(studies.readings.DEEP_MODELS)} models run there. A height of rest "
             f"comes in the profile's slices of {slice_plus:.2f} wall units, and the criterion's edge, "
             f"{reference.VANISH_HEIGHT_PLUS:g} / {claims.READ_OFF:g}, is {edge:.2f}: one slice can turn the verdict."]
 
@@ -234,7 +241,7 @@ def deep_readings(root):
 def budget(root):
     """What the set-up moves v_t+ at P+ = 3.6 by: each factor from its own study."""
     rows = ["| set-up choice | study | factor on v_t+ at P+ = 3.6 |", "|---|---|---|"]
-    runs = loaded(root, convergence_study.RUNS, quick.RUNS, ensemble.RUNS, settling.RUNS)
+    runs = loaded(root, studies.convergence.RUNS, studies.quick.RUNS, studies.ensemble.RUNS, studies.settling.RUNS)
     soft = convergence.LADDERS[1][1]
     pts, _ = convergence.points(runs, P36, soft)
     models = convergence.fits(pts) if len(pts) > 1 else "no fit"
@@ -248,12 +255,12 @@ def budget(root):
         shallow, deep = min(depth, key=lambda x: x[1]), max(depth, key=lambda x: x[1])
         rows.append(f"| the bed's depth, {shallow[1]:.0f} to {deep[1]:.0f} wall units (20 x 12 d) | convergence | "
                     f"{deep[2] / shallow[2]:.2f} |")
-    found, _ = sensitivity.rows(contacts.RUNS, root, contact_ratios.BASES)
+    found, _ = sensitivity.rows(studies.contacts.RUNS, root, contacts.BASES)
     ratios = [r["ratio"] for r in found if r["p_plus"] == P36]
     if ratios:
         rows.append(f"| the contacts: modulus x10-1000, friction, restitution, twisting | contacts | "
                     f"{min(ratios):.2f} to {max(ratios):.2f} |")
-    found, _ = bed_methods.rows(settling.RUNS, root)
+    found, _ = bed_methods.rows(studies.settling.RUNS, root)
     summary = {m: v for (m, p), v in bed_methods.summary(found).items() if p == P36}
     if summary:
         rows.append("| how the bed settled (mean ratio over three seeds) | settling | " +
@@ -263,8 +270,8 @@ def budget(root):
         (_, n_real, v, s), (_, n_soft, v_soft, s_soft) = side
         rows.append(f"| how the bed settled at 960 d^2: real contacts throughout ({n_real} "
                     f"bed{'s' if n_real > 1 else ''}) against pre-settled soft ({n_soft}) | convergence | {convergence.ratio_text(v, s, v_soft, s_soft)} |")
-    long_runs = [r for r in loaded(root, sweeps.RUNS) if r.p_plus == P36 and r.meta["params"].get("sweep_amplitude", 0) == 0]
-    short = [r for r in loaded(root, quick.RUNS) if r.p_plus == P36 and r.meta["params"]["seed"] == 1]
+    long_runs = [r for r in loaded(root, studies.sweeps.RUNS) if r.p_plus == P36 and r.meta["params"].get("sweep_amplitude", 0) == 0]
+    short = [r for r in loaded(root, studies.quick.RUNS) if r.p_plus == P36 and r.meta["params"]["seed"] == 1]
     if long_runs and short:
         rows.append(f"| the run's length, 200 t+ against 30 t+ (bed of seed 1) | sweeps, quick | "
                     f"{figures.steady_of(long_runs[0]).value / figures.steady_of(short[0]).value:.2f} |")
@@ -273,7 +280,7 @@ def budget(root):
 
 def steadiness(root):
     """How many runs near the threshold still drift across their window (analysis/steady.py)."""
-    runs = loaded(root, quick.RUNS, ensemble.RUNS, table1.RUNS)
+    runs = loaded(root, studies.quick.RUNS, studies.ensemble.RUNS, studies.table1.RUNS)
     near = [r for r in runs if NEAR[0] <= r.p_plus / r.meta["case"]["d_plus"] <= NEAR[1]]
     states = [VT.steady(r).state for r in near]
     count = {s: states.count(s) for s in ("steady", "drifting", "locked")}
@@ -282,13 +289,13 @@ def steadiness(root):
             f"window and {count['locked']} are locked: a drifting value enters no fit and no claim.")
 
 
-def thresholds(root):
+def threshold_table(root):
     """theta_c by size, flow and criterion (the Shields study's v_t+ crossing for each flow; the onset and
     cessation studies' grains crossed for the coupled flow, and their hysteresis) against the laminar band."""
-    crossing = {key: th["crossing"] for key, th in shields.thresholds(shields.rows(shields_study.RUNS, root)[0]).items()}
-    beds = onset.rows(onset_study.RUNS, root)[0]
+    crossing = {key: th["crossing"] for key, th in shields.thresholds(shields.rows(studies.shields.RUNS, root)[0]).items()}
+    beds = onset.rows(studies.onset.RUNS, root)[0]
     started, counts = onset.intervals(beds), onset.by_theta(beds)
-    stairs = cessation.rows(cessation_study.RUNS, root)[0]
+    stairs = cessation.rows(studies.cessation.RUNS, root)[0]
     stopped = cessation.intervals(stairs)
     rows = ["| d, mm | D* | flow | v_t+ crossing 0.01 (30 t+, one bed a theta) | laminar experiments, crossing | "
             "onset: 3 grains crossed within T_obs (beds a theta) | laminar experiments, onset | cessation (beds) | "
@@ -307,9 +314,9 @@ def thresholds(root):
             beds_a_theta = "/".join(map(str, sorted({len(b) for _, b in counts.get(d, [])})))
             cells += [f"{shields.interval_text(*on)} ({beds_a_theta})", shields.laminar_text(*on)] if on else ["not run", "-"]
             cells += [f"{shields.interval_text(*stop)} ({sum(r['d_mm'] == d for r in stairs)})",
-                      thresholds_of.hysteresis(on or (None, None), stop)] if stop else ["not run", "-"]
+                      thresholds.hysteresis(on or (None, None), stop)] if stop else ["not run", "-"]
         rows.append(f"| {d:g} | {float(reference.d_star(1e-3 * d)):.2f} | {FLOWS.get(flow, flow)} | " + " | ".join(cells) + " |")
-    watched = onset.rows(onset_study.WATCHED, root)[0]
+    watched = onset.rows(studies.onset.WATCHED, root)[0]
     return "\n".join(rows + ["", between_sizes(started)] + (["", onset.watch_summary(watched, beds)] if watched else []))
 
 
@@ -319,7 +326,7 @@ def between_sizes(started):
     closed = sorted((d, i) for d, i in started.items() if None not in i)
     if len(closed) < 2:
         return "Fewer than two sizes with a closed onset interval yet."
-    pairs = [(d1, d2, thresholds_of.compared(i1, i2)) for (d1, i1), (d2, i2) in zip(closed, closed[1:])]
+    pairs = [(d1, d2, thresholds.compared(i1, i2)) for (d1, i1), (d2, i2) in zip(closed, closed[1:])]
     words = {"overlapping": "overlap", "below": "lie apart, the smaller size's lower",
              "above": "lie apart, the smaller size's higher"}
     text = "; ".join(f"those of {d1:g} and {d2:g} mm {words[how]}" for d1, d2, how in pairs)
@@ -333,7 +340,7 @@ def between_sizes(started):
 
 def abstract(root):
     """The findings in a few sentences, each number from the blocks below it."""
-    runs = loaded(root, table1.RUNS)
+    runs = loaded(root, studies.table1.RUNS)
     values = [VT.steady(r).value for r in at(runs)]
     mean, low, high = claims.t_interval(values)
     e = exponent.exponent(runs)
@@ -341,7 +348,7 @@ def abstract(root):
     marks = [r.mark for _, robust in rows for r in robust]
     fragile = marks.count(robustness.FRAGILE_MARK)
     switch = [robust[claims.CLAIMS.index("trend switch in 1.4 < P+ < 3.6")].verdict for _, robust in rows]
-    flux_runs = len(flux.rows(flux_study.RUNS, root)[0])
+    flux_runs = len(flux.rows(studies.flux.RUNS, root)[0])
     return " ".join([
         f"At P+ = {P36:g}, Gyr and Schmid's slip, the package's Case 5 top layer moves at v_t+ = {mean:.2g} "
         f"({low:.2g} to {high:.2g} over {len(values)} beds of the 12 x 8 d cell), {mean / reference.VT_AT_GYR_SCHMID:.1f} "
@@ -355,7 +362,7 @@ def abstract(root):
         f"{len(rows)} rows, differs on {switch.count(claims.DIFFERS)} and is undecided on "
         f"{switch.count(claims.UNDECIDED)} (section 3).",
         f"The flux study, which locates the Shields threshold as the laminar experiments do, has {flux_runs} of its "
-        f"{len(flux_study.RUNS)} runs with a flux committed; the comparison with laminar experiments rests on one stated value, "
+        f"{len(studies.flux.RUNS)} runs with a flux committed; the comparison with laminar experiments rests on one stated value, "
         f"Ouriemi et al. (2007), theta_c = {reference.LAMINAR_THRESHOLDS[0][3]:g} +- "
         f"{reference.LAMINAR_THRESHOLDS[0][4]:g} (section 6)."])
 
@@ -363,16 +370,16 @@ def abstract(root):
 def figures_shown(root):
     """The figures docs/findings.md and the README show: Fig. 4 of table1 with each run's state, the verdicts
     matrix, and the Shields diagram."""
-    runs = sorted(loaded(root, table1.RUNS), key=lambda r: (r.case, r.p_plus, r.meta["params"]["seed"]))
+    runs = sorted(loaded(root, studies.table1.RUNS), key=lambda r: (r.case, r.p_plus, r.meta["params"]["seed"]))
     return {"fig4_states": figures.fig4(runs), "verdicts": robustness.figure(robust_of(root)),
-            "shields": shields.figure(shields.rows(shields_study.RUNS, root)[0],
-                                      flux.for_diagram(flux.rows(flux_study.RUNS, root)[0]))}
+            "shields": shields.figure(shields.rows(studies.shields.RUNS, root)[0],
+                                      flux.for_diagram(flux.rows(studies.flux.RUNS, root)[0]))}
 
 
 def report(root, out):
     return {name: make(root) for name, make in (("abstract", abstract), ("headline", headline), ("verdicts", verdicts),
                                                 ("fig4", fig4), ("budget", budget), ("steadiness", steadiness),
-                                                ("stop_heights", stop_heights), ("thresholds", thresholds))}
+                                                ("stop_heights", stop_heights), ("thresholds", threshold_table))}
 
 
 STUDY = Study("findings", "the paper's claims against the package's, every number from the committed runs",

@@ -4,7 +4,7 @@ onset study's beds and flow (coupled both ways, each bed settled at its own u*),
 theta. Where the onset study already watched a theta 300 t+, its run is this study's run (run again, it gains
 the q_star column, bit for bit in the others). Grid and cap declared on 2026-12-23, before the runs."""
 from analysis import flux
-from study.declare import Run, Study
+from store.declare import Run, Study
 from studies import onset
 
 CAP_T_PLUS = onset.WATCH_T_PLUS           # observed after the ramp

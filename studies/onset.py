@@ -4,7 +4,7 @@ three beds each, each bed settled at its own u* (the Shields study's beds where 
 held 40 t+ after the 20 t+ ramp; a bed is set moving when 3 grains cross a plane within that time. Then a
 longer watch: the three beds of each size at the thetas where the 40 t+ onset is open, held 300 t+."""
 from analysis import onset
-from study.declare import Study, run
+from store.declare import Study, run
 from studies.shields import refresh, u_star
 
 THETA = {2: (0.06, 0.08, 0.1), 5: (0.035, 0.05, 0.06)}   # around each size's v_t+ crossing (Shields study)

@@ -1,6 +1,6 @@
 """The paper's own domain, 400 x 100 wall units with a 32 wall-unit bed (60 000 to 144 000 spheres), the 41
 runs of table1 at 100 t+: a cluster's study (docs/benchmarks.md gives its cost)."""
-from study.declare import Study
+from store.declare import Study
 from studies import figures_of_the_paper
 from studies.table1 import case_runs
 

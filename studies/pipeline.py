@@ -11,14 +11,14 @@ from concurrent.futures import ThreadPoolExecutor
 
 from analysis import style
 from engines.contacts import Contacts
-from study import archive, declare, params, paths, results, setups, tables
-from study.paths import bed_folder, run_folder
+from store import archive, declare, params, paths, results, setups, tables
+from store.paths import bed_folder, run_folder
 
 PYTHON = "/usr/bin/python3"
 
 
 def validate(study):
-    """Every run of the study checked (study/params.py): ValueError names the first bad field; and its
+    """Every run of the study checked (store/params.py): ValueError names the first bad field; and its
     table on disk is the one its declaration generates (a study run for the first time gets it written)."""
     for r in study.runs:
         params.check(dict(r.params))
@@ -117,7 +117,7 @@ def check(study, root="results"):
 
 
 def restore(root="results"):
-    """Copy the committed reference results into ``root`` where it lacks them (study/archive.py)."""
+    """Copy the committed reference results into ``root`` where it lacks them (store/archive.py)."""
     for name in sorted(setups.BEDSETS):
         if os.path.isdir(os.path.join(paths.REFERENCE, name)):
             copied = archive.restore(root, name)

@@ -1,7 +1,7 @@
 """The quick study (./run_all.sh): Case 5 at the paper's six P+ (Fig. 3) on the quick bed of seed 1,
 a 10 x 6 d cell of 399 spheres 6 d deep, 30 t+ a run."""
 from engines import units
-from study.declare import Study, run
+from store.declare import Study, run
 from studies import figures_of_the_paper
 
 CASE5_P_PLUS = (0.36, 0.71, 1.4, 3.6, 7.1, 14.2)   # the paper's Fig. 3

@@ -4,9 +4,9 @@ first; the base reading's runs are the quick and ensemble studies' own (the same
 rule calls for across the six cases, on the study beds at P+ = 3.6; and every model at P+ = 3.6 on a bed deep enough
 for Fig. 6's claim, the depth32 bed of seed 1."""
 from analysis import readings
-from study.declare import Study, run
+from store.declare import Study, run
 from studies.quick import CASE5_P_PLUS
-from studies.table1 import FIG5_P_PLUS, RUNS as TABLE1_RUNS
+from studies import table1
 
 ORDER = (3.6, 1.4, 7.1, 0.71, 14.2, 0.36)     # the P+ that decide most claims first
 assert sorted(ORDER) == sorted(CASE5_P_PLUS)
@@ -30,13 +30,13 @@ MORE_BEDS_ACROSS = ("eps2", "nobuoyancy", "cells4")
 
 def across(name, seed):
     """The six cases at P+ = 3.6 under the model ``name`` on the study beds of ``seed``."""
-    return tuple(run(f"readings_{name}_study_case{c}_P{FIG5_P_PLUS:g}_seed{seed}", "study", c, FIG5_P_PLUS, seed,
+    return tuple(run(f"readings_{name}_study_case{c}_P{table1.FIG5_P_PLUS:g}_seed{seed}", "study", c, table1.FIG5_P_PLUS, seed,
                      **COLUMNS[name]) for c in range(1, 7))
 
 
 ACROSS = tuple(r for name in ACROSS_CASES for r in across(name, 1)) + tuple(
     r for name in MORE_BEDS_ACROSS for seed in (2, 3) for r in across(name, seed))
-ACROSS_DECLARED = tuple(r for r in TABLE1_RUNS if r.params["P_plus"] == FIG5_P_PLUS) + ACROSS
+ACROSS_DECLARED = tuple(r for r in table1.RUNS if r.params["P_plus"] == table1.FIG5_P_PLUS) + ACROSS
 # Fig. 6's claim needs a bed deeper than its 28 wall units, which the quick beds (15) are not: every model, the base
 # reading first, at P+ = 3.6 on the depth32 bed of seed 1 (14.5 d, 34 wall units) as this package builds it. The
 # convergence study's run of that name was made on the bed an older commit built (docs/benchmarks.md, the

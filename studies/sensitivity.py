@@ -2,7 +2,7 @@
 refresh every 25 or 100 steps, the mean-top surface, HydroForceEngine's drag), a cell twice as long and wide
 and a bed twice as deep, each against the base run of the same P+."""
 from analysis import sensitivity
-from study.declare import Study, run
+from store.declare import Study, run
 
 P_PLUS = (1.4, 3.6, 7.1)
 # (name, bed set, column changed, value)

@@ -2,7 +2,7 @@
 seeds 1-3 settled 20 t+ longer, pre-settled soft, and built as the largest beds are, each against the
 quick run on the bed of the same seed."""
 from analysis import bed_methods
-from study.declare import Study, run
+from store.declare import Study, run
 
 P_PLUS = (1.4, 3.6)
 BEDSETS = ("quicklong", "quicksoft", "quickremade")

@@ -3,8 +3,8 @@ friction velocities (theta = 0.01 to 0.15), each on a quick-sized bed settled at
 coupled both ways and with Eq. 9 at P+ = 3.6."""
 from analysis import shields
 from engines import units
-from study.declare import Study, run
-from study.params import SPEC, diameter, max_iter_period
+from store.declare import Study, run
+from store.params import SPEC, diameter, max_iter_period
 
 CASES = (2, 5)
 THETA = (0.01, 0.02, 0.035, 0.06, 0.1, 0.15)

@@ -18,7 +18,7 @@ the time limit the task is told to stop at its next checkpoint and requeues itse
 requeued task resumes (yade_scripts/preemption.py); complete beds and runs are skipped, so
 submitting again is safe. Prints the job ids and exits; ``--wait`` waits for the report and
 returns its exit status. A task's defaults (time, threads, memory, warning) are the largest of
-the study's bed sets' resources (study/setups.py). With more than one thread a run is not
+the study's bed sets' resources (store/setups.py). With more than one thread a run is not
 bitwise reproducible.
 """
 import argparse
@@ -28,7 +28,7 @@ import shlex
 import subprocess
 import sys
 
-from study import paths, results, setups
+from store import paths, results, setups
 from studies import pipeline
 
 REPO = paths.REPO

@@ -1,7 +1,7 @@
 """Turbulent sweep events (engines/sweeps.py) on the quick bed of seed 1, 200 t+ a run: P+ = 0.71-3.6 with
 events of 0, 4 and 6 u* for two event seeds, and 2 u* at P+ = 1.4."""
 from analysis import sweeps
-from study.declare import Study, run
+from store.declare import Study, run
 
 P_PLUS = (0.71, 1.0, 1.4, 3.6)          # below and near the mean-flow threshold, and Gyr & Schmid's slip
 AMPLITUDES = (4.0, 6.0)                 # u* at the top of the viscous layer, at every P+

@@ -1,7 +1,7 @@
 """Table 1's six cases at Case 5's six P/d (P+ scaled with d+), and every case at exactly P+ = 3.6 (the
 paper's Fig. 5), on 12 x 8 d beds of 851 spheres 8 d deep, one per case, 60 t+ a run; then, where the motion
 is resolved below P+ = 10, the same runs on beds of seeds 2 and 3."""
-from study.declare import Study, run
+from store.declare import Study, run
 from studies import figures_of_the_paper
 from studies.quick import p_plus_values
 

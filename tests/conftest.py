@@ -6,7 +6,7 @@ from dataclasses import dataclass
 import pytest
 
 from engines import arithmetic  # noqa: F401  (first: pins numpy's kernels before its import)
-from study.paths import REPO, script_env
+from store.paths import REPO, script_env
 from tests import sockets
 
 pytest_plugins = ["tests.ci_skips"]

@@ -3,7 +3,7 @@ import os
 
 import numpy as np
 
-from study import results
+from store import results
 
 
 def write_run(root, preset, case, p_plus, vt_steady, status="complete", bed_depth=30.0, noise=0.0,
@@ -43,12 +43,12 @@ def write_run(root, preset, case, p_plus, vt_steady, status="complete", bed_dept
 
 def loaded(root, bedsets):
     """Every complete synthetic run under root/<bed set>/runs/ of ``bedsets``."""
-    from study import runs as stored
+    from store import stored
     return [r for b in bedsets for r in stored.load(os.path.join(root, b), warn=None)[0]]
 
 
 def declared(root, bedset):
-    """study/declare.py Runs of every run folder under root/bedset."""
+    """store/declare.py Runs of every run folder under root/bedset."""
     import glob
-    from study.declare import Run
+    from store.declare import Run
     return [Run(os.path.basename(f), dict(preset=bedset)) for f in sorted(glob.glob(os.path.join(root, bedset, "runs", "*")))]

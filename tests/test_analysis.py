@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from analysis import profiles, report, steady
-from study import runs as stored
-from study.declare import Run
+from store import stored
+from store.declare import Run
 from studies import figures_of_the_paper
 from tests import synthetic
 

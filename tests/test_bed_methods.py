@@ -3,7 +3,7 @@ bed of the same seed, and the mean over the seeds with its standard error."""
 import numpy as np
 
 from analysis import bed_methods
-from study.declare import Run
+from store.declare import Run
 from tests.synthetic import write_run
 
 RUNS = [Run(f"soft_case5_P3.6_seed{seed}", dict(case=5, P_plus=3.6, preset="quicksoft", seed=seed)) for seed in (1, 2, 3)] + \

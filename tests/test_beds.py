@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from analysis import beds
-from study import results
+from store import results
 
 
 def test_bed_table_reads_bulk_concentration_surfaces_and_the_landed_criterion(tmp_path):

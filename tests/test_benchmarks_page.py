@@ -1,5 +1,5 @@
 """The benchmarks page's flow-speed block (studies/benchmarks.py) from a measurement with known numbers."""
-from study import results
+from store import results
 from studies import benchmarks
 
 

@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from analysis import penetration
-from study import results
+from store import results
 from engines import coupling, units
 from tests import yade_env  # noqa: F401
 from tests.conftest import REPO
 from yade_scripts import flow, scene
-from study.paths import bed_folder, run_folder
+from store.paths import bed_folder, run_folder
 
 pytestmark = pytest.mark.yade   # starts YADE
 

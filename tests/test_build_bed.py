@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from study import results
+from store import results
 from tests.conftest import REPO
 
 pytestmark = pytest.mark.yade   # starts YADE

@@ -5,7 +5,7 @@ import pytest
 
 from analysis import cessation, onset
 from engines import profile
-from study.runs import Run
+from store.stored import StoredRun
 from tests.test_onset import bed as onset_bed, D, NU, G, S
 
 RAMP, STEP = 20.0, 50.0
@@ -26,7 +26,7 @@ def staircase(seed, counts, theta0=0.08, step_theta=0.01):
     case = dict(d=D, d_plus=u_star * D / NU, shields_of_u_star=theta0, time_unit_s=NU / u_star ** 2)
     params = dict(seed=seed, duration_t_plus=float(last), ramp_t_plus=RAMP, stop_step_theta=step_theta,
                   stop_step_t_plus=STEP)
-    return Run(f"stairs_seed{seed}", dict(case=case, params=params), dict(t_plus=t, n_crossed=crossed, vt_plus=vt), {})
+    return StoredRun(f"stairs_seed{seed}", dict(case=case, params=params), dict(t_plus=t, n_crossed=crossed, vt_plus=vt), {})
 
 
 def test_a_steps_grains_are_counted_over_its_last_forty_t_plus_and_a_bed_stops_below_its_last_moving_step():

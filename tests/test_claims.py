@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from analysis import claims
-from study import runs as stored
+from store import stored
 from tests import synthetic
 
 P_PLUS = (0.36, 0.71, 1.4, 3.6, 7.1, 14.2)

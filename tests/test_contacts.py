@@ -5,9 +5,9 @@ import pytest
 
 from engines import contacts, units
 from engines.contacts import Contacts
-from study import params
+from store import params
 from studies import pipeline
-from study.paths import bed_folder
+from store.paths import bed_folder
 
 
 def test_the_step_is_the_same_fraction_of_the_p_wave_step_at_any_stiffness():

@@ -9,7 +9,7 @@ from engines import coupling, units
 from tests import yade_env  # noqa: F401  (YADE importable)
 from yade import O
 from yade_scripts import flow, scene
-from study.paths import bed_folder
+from store.paths import bed_folder
 
 pytestmark = pytest.mark.yade   # starts YADE
 

@@ -6,7 +6,7 @@ from engines import concentration, coupling, forces, profile, units
 from tests import yade_env  # noqa: F401
 from yade import O
 from yade_scripts import flow, scene
-from study.paths import bed_folder
+from store.paths import bed_folder
 
 pytestmark = pytest.mark.yade   # starts YADE
 

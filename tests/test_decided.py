@@ -6,7 +6,7 @@ import re
 import numpy as np
 
 from analysis import claims, held, steady
-from study import paths
+from store import paths
 from studies import decided, findings, table1
 from tests import synthetic
 
@@ -23,7 +23,7 @@ def test_every_committed_held_run_starts_as_the_run_it_continues_bit_for_bit():
 
 
 def test_same_start_holds_for_a_continuation_and_sees_one_sample_changed(tmp_path):
-    from study import runs as stored
+    from store import stored
     cut = stored.load_run(synthetic.write_run(str(tmp_path), "quick", 5, 1.4, 0.01, duration=30.0, name="cut"))[0]
     held_run = stored.load_run(synthetic.write_run(str(tmp_path), "quick", 5, 1.4, 0.01, duration=60.0, name="held"))[0]
     assert held_run.series["t_plus"].size > cut.series["t_plus"].size and held.same_start(cut, held_run)

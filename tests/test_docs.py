@@ -5,7 +5,7 @@ import re
 
 import pytest
 
-from study import declare, paths
+from store import declare, paths
 from studies import all_studies, study
 
 REPORTED = [s.name for s in all_studies() if s.report is not None]

@@ -8,7 +8,7 @@ import re
 import numpy as np
 
 from engines import forces, units
-from study import params
+from store import params
 
 PAGE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "docs", "physics.md")
 

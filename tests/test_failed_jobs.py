@@ -5,9 +5,9 @@ import shutil
 
 import pytest
 
-from study import results
-from study.declare import Study, run
-from study.paths import bed_folder, run_folder
+from store import results
+from store.declare import Study, run
+from store.paths import bed_folder, run_folder
 from studies import pipeline
 
 pytestmark = pytest.mark.yade   # starts YADE

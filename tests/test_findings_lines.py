@@ -4,7 +4,7 @@ import pytest
 
 from analysis import claims
 from studies import findings
-from study import runs as stored
+from store import stored
 from tests import synthetic
 
 VT, SLIP = claims.Ordinate(), claims.Ordinate(per_slip=True)

@@ -3,8 +3,8 @@ their own, and the grain size through the bed's command line."""
 import pytest
 
 from engines import units
-from study import params
-from study.paths import bed_folder
+from store import params
+from store.paths import bed_folder
 from studies import pipeline
 
 

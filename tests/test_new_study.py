@@ -6,12 +6,12 @@ import subprocess
 
 import pytest
 
-from study.paths import REPO, bed_folder
+from store.paths import REPO, bed_folder
 
 pytestmark = pytest.mark.yade   # runs a flow run
 
 MINE = '''"""One smoke run at P+ = 3.6: a study added as one file."""
-from study.declare import Study, run
+from store.declare import Study, run
 from studies import figures_of_the_paper
 
 RUNS = (run("case5_P3.6_seed1", "smoke", 5, 3.6),)

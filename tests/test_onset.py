@@ -2,9 +2,9 @@
 import numpy as np
 
 from analysis import onset
-from studies import onset as onset_study
-from study import paths
-from study.runs import Run
+import studies.onset
+from store import paths
+from store.stored import StoredRun
 
 D, NU, G, S = 2e-4, 1e-6, 9.81, 2.65
 
@@ -17,7 +17,7 @@ def bed(theta, seed, rate, duration=60.0):
     vt = 1e-3 * rate * (1 - np.exp(-np.clip(T - 20.0, 0, None))) + 1e-9
     case = dict(d=D, d_plus=u_star * D / NU, shields_of_u_star=theta, time_unit_s=NU / u_star ** 2,
                 rho_grain=S * 1000.0, rho_fluid=1000.0, gravity=G)
-    return Run(f"theta{theta:g}_seed{seed}", dict(case=case, cell_m=[2e-3, 1.2e-3, 1e-2],
+    return StoredRun(f"theta{theta:g}_seed{seed}", dict(case=case, cell_m=[2e-3, 1.2e-3, 1e-2],
                                                   params=dict(seed=seed, duration_t_plus=duration, ramp_t_plus=20.0)),
                dict(t_plus=T, vt_plus=vt, n_crossed=crossed), {})
 
@@ -114,9 +114,9 @@ def _rule_on(runs):
 
 
 def test_the_declared_watch_is_the_rule_applied_to_the_committed_40_t_plus_runs_of_its_grid():
-    assert _rule_on(onset_study.GRID_RUNS) == _watch_by_size(onset_study.WATCH)
+    assert _rule_on(studies.onset.GRID_RUNS) == _watch_by_size(studies.onset.WATCH)
 
 
 def test_the_finer_watch_holds_what_the_rule_adds_once_the_finer_grid_ran():
-    first, rule = _watch_by_size(onset_study.WATCH), _rule_on(onset_study.RUNS)
-    assert {d: thetas - first.get(d, set()) for d, thetas in rule.items()} == _watch_by_size(onset_study.WATCH_FINER)
+    first, rule = _watch_by_size(studies.onset.WATCH), _rule_on(studies.onset.RUNS)
+    assert {d: thetas - first.get(d, set()) for d, thetas in rule.items()} == _watch_by_size(studies.onset.WATCH_FINER)

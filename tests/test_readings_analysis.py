@@ -5,8 +5,8 @@ import types
 import numpy as np
 
 from analysis import claims, readings
-from study import paths, results, runs as stored
-from studies import readings as readings_study
+from store import paths, results, stored
+import studies.readings
 from tests import synthetic
 
 
@@ -24,7 +24,7 @@ def test_a_run_length_is_a_reading_only_where_it_differs_from_the_domains():
 
 
 def groups_at_36(tmp_path, values, bed_depth=30.0):
-    """{reading: [Run]}: one synthetic run at P+ = 3.6 per reading, steady at ``values[reading]``."""
+    """{reading: [StoredRun]}: one synthetic run at P+ = 3.6 per reading, steady at ``values[reading]``."""
     columns = {name: c for name, c, _ in readings.READINGS}
     for name, vt in values.items():
         synthetic.write_run(str(tmp_path), "quick", 5, 3.6, vt, name=f"{name}_run", params=columns[name],
@@ -99,22 +99,22 @@ def test_a_readings_fig6_claim_is_judged_on_its_models_run_on_the_deep_bed_and_e
 
 
 def test_every_model_is_declared_on_the_deep_bed_once_the_base_reading_first():
-    names = [readings.reading_of(r.params) for r in readings_study.DEEP]
-    assert names == list(readings_study.DEEP_MODELS) and names[0] == "base" and len(set(names)) == len(names)
+    names = [readings.reading_of(r.params) for r in studies.readings.DEEP]
+    assert names == list(studies.readings.DEEP_MODELS) and names[0] == "base" and len(set(names)) == len(names)
     assert {readings.model_of(n) for n, _, _ in readings.READINGS} == set(names)
-    assert all(r.params["preset"] == "depth32" and r.params["P_plus"] == 3.6 for r in readings_study.DEEP)
+    assert all(r.params["preset"] == "depth32" and r.params["P_plus"] == 3.6 for r in studies.readings.DEEP)
 
 
 def test_the_declared_cross_case_runs_are_the_models_the_rule_calls_for_on_the_committed_runs():
-    groups, _ = readings.grouped(readings_study.ON_QUICK_BEDS, paths.REFERENCE)
+    groups, _ = readings.grouped(studies.readings.ON_QUICK_BEDS, paths.REFERENCE)
     called = set(readings.called_across_cases(groups)) - {"base"}     # the base reading's: table1's own runs
-    assert called == set(readings_study.ACROSS_CASES)
+    assert called == set(studies.readings.ACROSS_CASES)
 
 
 def test_the_models_declared_on_more_beds_are_those_one_bed_a_case_cannot_decide_on_the_committed_runs():
-    cross, _ = stored.of_declared(readings_study.ACROSS_DECLARED, paths.REFERENCE)
+    cross, _ = stored.of_declared(studies.readings.ACROSS_DECLARED, paths.REFERENCE)
     moves, near = readings.near_the_edge(readings.scatter_by_model(cross))
-    assert moves > 0 and set(near) == set(readings_study.MORE_BEDS_ACROSS)
+    assert moves > 0 and set(near) == set(studies.readings.MORE_BEDS_ACROSS)
 
 
 def test_a_combination_is_set_beside_the_product_of_its_parts_alone(tmp_path):

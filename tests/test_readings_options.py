@@ -5,7 +5,7 @@ import pytest
 
 from engines import concentration, coupling, profile, units
 from tests import yade_env  # noqa: F401  (YADE importable)
-from study import params
+from store import params
 from yade_scripts import flow
 
 pytestmark = pytest.mark.yade   # starts YADE

@@ -6,7 +6,7 @@ import os
 
 import numpy as np
 
-from study import archive, paths, results, setups
+from store import archive, paths, results, setups
 from tests import synthetic
 
 

@@ -11,9 +11,9 @@ import time
 import numpy as np
 import pytest
 
-from study import results
+from store import results
 from tests.conftest import REPO
-from study.paths import bed_folder, run_folder
+from store.paths import bed_folder, run_folder
 
 pytestmark = pytest.mark.yade   # starts YADE
 

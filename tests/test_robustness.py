@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from analysis import choices, claims, robustness
-from study import runs as stored
+from store import stored
 from tests import synthetic
 
 P_PLUS = (0.36, 0.71, 1.4, 3.6, 7.1, 14.2)
@@ -30,20 +30,24 @@ def robust(runs, name):
     return every[claims.CLAIMS.index(name)]
 
 
-def test_a_drifting_run_kept_reverses_the_exponent_and_only_that_choice_is_named(tmp_path):
+PAPERS = "the paper's measure (every run, floored at its settling residual)"
+
+
+def test_a_drifting_run_kept_reverses_the_exponent_and_only_the_choices_that_keep_it_are_named(tmp_path):
     runs = beds(str(tmp_path), drifting_at=0.5)
     n = robust(runs, "n (paper 3)")
     assert n.verdict == claims.AGREES
-    assert n.reversals == ("drifting runs kept",)
-    assert n.mark == robustness.FRAGILE_MARK and n.holds == (6, 9)    # undecided under the trend test and after t+ = 40: too short
+    assert n.reversals == ("drifting runs kept", PAPERS)       # the paper's measure counts every run
+    assert n.mark == robustness.FRAGILE_MARK and n.holds == (6, 10)   # undecided under the trend test and after t+ = 40
     text = robustness.reversals([("synthetic", [n])], names=["n (paper 3)"])
-    assert "synthetic, n (paper 3): agrees under 6 of 9 choices; drifting runs kept: differs" in text
+    assert f"synthetic, n (paper 3): agrees under 6 of 10 choices; drifting runs kept; {PAPERS}: differs" in text
 
 
 def test_without_the_drifting_run_the_exponent_holds_under_every_choice_that_decides_it(tmp_path):
     n = robust(beds(str(tmp_path)), "n (paper 3)")
     assert n.verdict == claims.AGREES and not n.reversals and n.mark == robustness.AGREES_MARK
     assert set(n.flips) <= {"the trend test", "window: after t+ = 40"}     # too short for them: undecided only
+    assert dict(n.under)[PAPERS] == claims.AGREES
     assert all(dict(n.under)[f] == claims.UNDECIDED for f in n.flips)
 
 

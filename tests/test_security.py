@@ -6,10 +6,10 @@ import time
 
 import pytest
 
-from study import results
+from store import results
 from tests import sockets
 from tests.conftest import REPO
-from study.paths import bed_folder, run_folder
+from store.paths import bed_folder, run_folder
 
 pytestmark = pytest.mark.yade   # starts YADE
 

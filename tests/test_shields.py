@@ -57,9 +57,9 @@ def test_crossing_recovers_a_power_law_threshold():
 
 def test_the_study_reads_a_table_finds_each_threshold_and_draws_the_diagram(tmp_path):
     """Six synthetic runs per grain size: v_t+ = V_SMALL (theta / 0.047)^3, locked below 0.03."""
-    from study import results
+    from store import results
     from tests import synthetic
-    from study.declare import Run
+    from store.declare import Run
     root, runs = tmp_path / "results", []
     for case in (2, 5):
         d = units.case(case).d

@@ -12,7 +12,7 @@ import pytest
 
 from engines import coupling, units
 from tests import yade_env  # noqa: F401  (YADE importable)
-from study.paths import bed_folder
+from store.paths import bed_folder
 from yade import O, Matrix3
 from yade_scripts import flow, scene
 

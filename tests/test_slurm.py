@@ -7,8 +7,8 @@ import time
 import numpy as np
 import pytest
 
-from study import results
-from study.paths import bed_folder, run_folder
+from store import results
+from store.paths import bed_folder, run_folder
 from tests.conftest import REPO
 from tests.test_failed_jobs import with_a_broken_bed
 

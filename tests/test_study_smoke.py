@@ -5,12 +5,12 @@ import os
 import numpy as np
 import pytest
 
-from study import results
+from store import results
 from engines import coupling, measures, rest, units
 from tests import yade_env  # noqa: F401  (YADE importable)
 from yade import O
 from yade_scripts import flow, scene
-from study.paths import bed_folder, run_folder
+from store.paths import bed_folder, run_folder
 
 pytestmark = pytest.mark.yade   # starts YADE
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from analysis import surface
-from study import results
+from store import results
 from engines import measures, units
 
 

@@ -7,8 +7,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from study import results
-from study.paths import bed_folder, run_folder
+from store import results
+from store.paths import bed_folder, run_folder
 from engines import coupling, sweeps, units
 from tests import yade_env  # noqa: F401  (YADE importable)
 from tests.conftest import REPO

@@ -5,7 +5,7 @@ import os
 
 import pytest
 
-from study import params, paths, tables
+from store import params, paths, tables
 from studies import NAMES, all_studies, study
 
 RUN_STUDIES = [s.name for s in all_studies() if s.runs]
@@ -41,7 +41,7 @@ def test_runs_shared_between_studies_are_the_same_runs():
 def test_a_study_declaring_one_description_twice_is_refused():
     """yade-batch names a job and its log by the description: a study's table needs each once, even where two
     runs lie in different bed sets."""
-    from study.declare import Study, run
+    from store.declare import Study, run
     with pytest.raises(ValueError, match="description a declared twice"):
         Study("twice", "one name on two bed sets", (run("a", "smoke"), run("b", "smoke"), run("a", "quick")))
 
@@ -54,7 +54,7 @@ def test_a_table_writes_numbers_in_their_shortest_exact_form():
 
 def test_table1s_further_beds_are_where_the_committed_seed_1_runs_resolve_the_motion_below_p_plus_10():
     from analysis import claims
-    from study import runs as stored
+    from store import stored
     from studies import table1
     seed1, _ = stored.of_declared(table1.SEED1, paths.REFERENCE)
     assert list(table1.RESOLVED_BELOW_10) == claims.resolved_for_fit(seed1, claims.Ordinate())

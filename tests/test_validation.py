@@ -6,14 +6,14 @@ import subprocess
 
 import pytest
 
-from study import results
+from store import results
 from engines import units
 from engines.contacts import Contacts
 from tests.conftest import REPO
-from study import params
-from study.paths import bed_folder, run_folder
-from study.declare import Study, run as declared
-from study.setups import BEDSETS as PRESETS
+from store import params
+from store.paths import bed_folder, run_folder
+from store.declare import Study, run as declared
+from store.setups import BEDSETS as PRESETS
 from studies import pipeline
 
 pytestmark = pytest.mark.yade   # starts YADE

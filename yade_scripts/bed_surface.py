@@ -10,7 +10,7 @@ import os
 import sys
 
 from yade_scripts import scene  # noqa: E402  (imports YADE)
-from study import results  # noqa: E402
+from store import results  # noqa: E402
 from yade import O  # noqa: E402
 
 

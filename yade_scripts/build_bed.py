@@ -45,15 +45,15 @@ def _threads(argv):
 
 if _threads(sys.argv[1:]):
     os.environ["OMP_NUM_THREADS"] = _threads(sys.argv[1:])
-from study import params  # noqa: E402
-from study.setups import BEDSETS, bedset  # noqa: E402
+from store import params  # noqa: E402
+from store.setups import BEDSETS, bedset  # noqa: E402
 from yade_scripts import preemption, scene, settling  # noqa: E402  (imports YADE)
 from yade import O, pack, utils, Vector3  # noqa: E402
 import numpy as np  # noqa: E402
 
 from engines import concentration, coupling, measures, packing, rest, units  # noqa: E402
 from engines.contacts import Contacts  # noqa: E402
-from study import results  # noqa: E402
+from store import results  # noqa: E402
 
 CLOUDS = ("rsa", "makecloud")   # engines/packing.py (O(N)), or YADE's SpherePack.makeCloud (O(N^2): the earliest committed beds)
 CLOUD_FRACTION = 0.3      # solid fraction of the initial cloud (the earliest committed beds: 0.2 with makeCloud)

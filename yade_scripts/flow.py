@@ -9,11 +9,11 @@ import warnings
 
 import numpy as np
 
-from study import params
+from store import params
 from yade_scripts import scene
 from yade import O
 
-from study import results
+from store import results
 from engines import brinkman, concentration, coupling, measures, profile, units
 from engines.contacts import Contacts
 

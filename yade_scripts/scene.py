@@ -11,7 +11,7 @@ import os
 
 import numpy as np
 
-from study import results
+from store import results
 from engines import coupling, measures, units
 from engines.contacts import Contacts, POISSON, PWAVE_FRACTION, TWIST_STIFFNESS, young_for_step
 from engines.yade_boot import VERSION  # noqa: F401  (YADE's version, for the records)

@@ -11,7 +11,7 @@ import time
 
 import numpy as np
 
-from study import params
+from store import params
 from yade_scripts import preemption, scene
 from yade import O
 from engines import concentration, coupling, rest

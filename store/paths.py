@@ -1,7 +1,7 @@
 """Where everything is: the repository and its folders, and the folders of a results root.
 
 A results root (results/, or the committed reference/) holds a folder per bed set
-(study/setups.py): ``<bedset>/beds/<bed>/`` (a settled bed, built once and reused) and
+(store/setups.py): ``<bedset>/beds/<bed>/`` (a settled bed, built once and reused) and
 ``<bedset>/runs/<run>/`` (a flow run, named by its description); a study's report and figures go
 to ``reports/<study>/``.
 """

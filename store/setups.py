@@ -1,5 +1,5 @@
 """What a bed is built on and how: domains, bed methods and cluster resources, and the bed sets
-that pair them (each bed set a folder of beds and the runs on them, study/paths.py).
+that pair them (each bed set a folder of beds and the runs on them, store/paths.py).
 
 Lengths with unit ``d`` are in grain diameters (the same sphere count for every case); unit
 ``wall`` means wall units nu/u* as in the paper (the sphere count then varies with d+, 60 000
@@ -54,7 +54,7 @@ class BedSet:
     domain: Domain
     method: BedMethod
     resources: Resources = Resources()
-    keep_scenes: bool = True          # reference/ keeps its beds' scenes under 1 MB (study/archive.py)
+    keep_scenes: bool = True          # reference/ keeps its beds' scenes under 1 MB (store/archive.py)
 
     def record(self):
         return dict(name=self.name, domain=asdict(self.domain), method=asdict(self.method),

@@ -4,11 +4,13 @@ import os
 import sys
 from dataclasses import dataclass
 
-from study import paths, results, tables
+from store import paths, results, tables
 
 
 @dataclass
-class Run:
+class StoredRun:
+    """A complete run as stored: its meta.json, its time series and its profiles (a declared run is
+    store/declare.py Run)."""
     name: str
     meta: dict
     series: dict      # timeseries.csv columns
@@ -28,12 +30,12 @@ class Run:
 
 
 def load_run(folder):
-    """(Run, None) for a complete run folder, else (None, its status)."""
+    """(StoredRun, None) for a complete run folder, else (None, its status)."""
     meta_path = os.path.join(folder, "meta.json")
     meta = results.read_json(meta_path) if os.path.exists(meta_path) else {"status": "no results"}
     if meta.get("status") != "complete":
         return None, meta.get("status", "unknown")
-    return Run(os.path.basename(folder), meta, results.read_csv(os.path.join(folder, "timeseries.csv")),
+    return StoredRun(os.path.basename(folder), meta, results.read_csv(os.path.join(folder, "timeseries.csv")),
                results.read_csv(os.path.join(folder, "profiles.csv"))), "complete"
 
 
@@ -54,12 +56,12 @@ def load(preset_dir, expected=(), warn=sys.stderr):
 
 
 def lines_of(declared):
-    """study/declare.py Runs as table rows: a dict of every column they set, with the description."""
+    """store/declare.py Runs as table rows: a dict of every column they set, with the description."""
     return [dict(r.params, description=r.description) for r in declared]
 
 
 def of_declared(declared, root):
-    """(the complete runs of study/declare.py Runs under ``root``, "name (status)" of the others)."""
+    """(the complete runs of store/declare.py Runs under ``root``, "name (status)" of the others)."""
     done, missing = [], []
     for r in declared:
         run, status = load_run(paths.run_folder(root, r.bedset, r.description))

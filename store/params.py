@@ -9,7 +9,7 @@ from dataclasses import dataclass, fields
 
 from engines import brinkman, concentration, forces, measures, profile, units
 from engines.contacts import Contacts, LAWS
-from study.setups import BEDSETS
+from store.setups import BEDSETS
 
 PHI_MAX = 0.64                 # random close packing: the densest bed the drag sees
 STABILITY_MARGIN = 0.5         # refresh period at most half the explicit limit 2 tau, i.e. h <= tau
@@ -41,7 +41,7 @@ SPEC = {
     "case": Param(5, "Table 1 case", "1 to 6", _integer(1, 6)),
     "P_plus": Param(3.6, "penetration depth P+ = P u*/nu (u0+ = P+), wall units", "0 < P_plus <= 50", _number(0, 50, True)),
     "preset": Param("quick", "the bed set: its domain and bed method, and the folder of its beds and runs "
-                    "(study/setups.py)", ", ".join(BEDSETS), _one_of(BEDSETS)),
+                    "(store/setups.py)", ", ".join(BEDSETS), _one_of(BEDSETS)),
     "seed": Param(1, "bed seed: which bed of the case", "whole number 0 to 10^9", _integer(0, 10 ** 9)),
     "duration_t_plus": Param(30.0, "flow time after the ramp starts, t+", "0 < duration_t_plus <= 10000", _number(0, 1e4, True)),
     "iter_period": Param(50, "collision steps per fluid-force refresh (paper: 50)", "1 to the drag stability limit", _integer(1, 10 ** 6)),

@@ -1,7 +1,7 @@
 """The reference results: compact outputs of the studies' runs, committed under reference/.
 
-    /usr/bin/python3 -m study.archive harvest [--results results] [--preset BEDSET ...]
-    /usr/bin/python3 -m study.archive restore --preset BEDSET [--results results]
+    /usr/bin/python3 -m store.archive harvest [--results results] [--preset BEDSET ...]
+    /usr/bin/python3 -m store.archive restore --preset BEDSET [--results results]
 
 ``harvest`` copies, for every complete run made from a clean commit, its timeseries.csv (gzipped: a
 200 t+ run's is 0.37 MB plain), profiles.csv and meta.json, and each bed's bed.json, from
@@ -23,10 +23,10 @@ import sys
 
 import numpy as np
 
-from study import paths, results, setups
+from store import paths, results, setups
 
 RUN_FILES = ("timeseries.csv", "profiles.csv", "meta.json")     # meta.json, the status, last
-GZIPPED = ("timeseries.csv",)     # kept in reference/ as NAME.gz (study/results.py reads either)
+GZIPPED = ("timeseries.csv",)     # kept in reference/ as NAME.gz (store/results.py reads either)
 BED_FILES = ("bed.json",)
 SCENE = "bed.yade.gz"
 SCENE_LIMIT = 1_000_000    # bytes: the study's 851-sphere beds (0.86 MB) are kept, a 1 600-sphere bed is not

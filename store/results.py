@@ -17,7 +17,7 @@ import tempfile
 import numpy as np
 
 from engines import arithmetic
-from study.paths import REPO
+from store.paths import REPO
 # Columns of a run's CSV files (units: wall units; see docs/results.md).
 TIMESERIES = ("t_plus", "vt_plus", "vt_plus_layer2", "vz_top_plus", "max_speed_plus",
               "kinetic_energy_plus", "n_top", "ramp", "u0_plus", "decay_plus", "n_displaced", "vt_plus_mean_top", "n_crossed",

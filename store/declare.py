@@ -1,5 +1,5 @@
 """A study declared once: its runs (which become its yade-batch table), where they run (each run's bed
-set: a domain and a bed method, study/setups.py) and its report (blocks of markdown, figures).
+set: a domain and a bed method, store/setups.py) and its report (blocks of markdown, figures).
 
     STUDY = Study("quick", "Case 5, six P+, one bed", runs=[run("case5_P3.6_seed1", "quick", P_plus=3.6)],
                   report=my_report)
@@ -11,7 +11,7 @@ the markers of ``block_markers``, regenerated from reference/ and checked by tes
 import os
 from dataclasses import dataclass, field
 
-from study import paths, setups, tables
+from store import paths, setups, tables
 
 COLUMNS = ("description", "case", "P_plus", "preset", "seed", "duration_t_plus", "ramp_t_plus")
 
@@ -70,7 +70,7 @@ class Study:
 
     def table_text(self):
         """The yade-batch table of the runs; a column a run does not set gets the spec's default."""
-        from study.params import SPEC
+        from store.params import SPEC
         columns = self.table_columns()
         rows = [dict({c: SPEC[c].default for c in columns if c != "description"}, description=r.description,
                      **r.params) for r in self.runs]
