@@ -17,6 +17,8 @@ analysis/robustness.py judges every claim under each). Declared on 2026-12-23, b
   False counts every run's trend.
 - profile_floor: Fig. 5's two-segment fit uses the slices whose v/u0 exceeds it: 0 (every slice, default),
   1e-4 or 1e-3 (above the noise floor at the bottom of the bed).
+- continued: a run held longer (studies/decided.py: to 300 t+, from its own start, its first window bit for bit
+  the committed run's) is read in its place where it is stored (default); False reads every run as first cut.
 - paper_measure: the paper's measure, as its Fig. 4 appears to plot it: every run counts, resolved or not, with
   the mean over the window at the end of its declared length (the last third of its 30 or 60 t+) floored at
   its settling residual; its trend is falling where that value is the residual. n, the decades and the switch
@@ -41,6 +43,7 @@ class Choices:
     switch_decided: bool = True
     profile_floor: float = 0.0
     paper_measure: bool = False
+    continued: bool = True
 
     def __post_init__(self):
         for field, value, allowed in (("rule", self.rule, RULES), ("floor", self.floor, FLOORS),
@@ -58,7 +61,8 @@ VARIANTS = (("the trend test", Choices(rule="test")),
             ("switch over every run", Choices(switch_decided=False)),
             ("Fig. 5 above 1e-4 u0", Choices(profile_floor=1e-4)),
             ("Fig. 5 above 1e-3 u0", Choices(profile_floor=1e-3)),
-            ("the paper's measure (every run, floored at its settling residual)", Choices(paper_measure=True)))
+            ("the paper's measure (every run, floored at its settling residual)", Choices(paper_measure=True)),
+            ("the first windows only (no run read held longer)", Choices(continued=False)))
 TESTED_AS = {"steady": "steady", "locked": "locked", "locking": "drifting", "accelerating": "drifting",
              "undecided": "drifting"}
 

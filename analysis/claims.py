@@ -43,7 +43,10 @@ class Ordinate:
         return "vt_plus_mean_top" if self.window == "mean_top" else "vt_plus"
 
     def steady(self, run):
-        """The steady state of the run's top layer read this way (analysis/choices.py read)."""
+        """The steady state of the run's top layer read this way (analysis/choices.py read), from the run held
+        longer where one is attached and the choices read it."""
+        if self.chosen.continued and run.continued is not None:
+            run = run.continued
         column = self.column
         if column not in run.series:
             raise KeyError(f"{run.name} has no {column} column (run before it was recorded)")

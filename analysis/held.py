@@ -2,6 +2,8 @@
 value and state, by the 10 % rule of analysis/steady.py and by the test of analysis/decide.py, against the held
 run's), and the test's calibration: its false alarms on the runs far from the threshold, its power on drifts
 added to their own noise, beside the 10 % rule's."""
+from dataclasses import replace
+
 import numpy as np
 
 from analysis import decide, steady
@@ -10,6 +12,23 @@ from store import stored
 from store.paths import run_folder
 
 LATE_WINDOWS = ((100.0, 200.0), (200.0, 300.0))   # a held run's windows once its flow has long developed
+CAP_T_PLUS = 300.0                                 # how long a run near the threshold is held (studies/decided.py)
+
+
+def held_name(bedset, description, cap=CAP_T_PLUS):
+    """The name of a run held to ``cap``: its bed set's and its own (table1 and quick share descriptions)."""
+    return f"{bedset}_{description}_to{cap:g}"
+
+
+def with_continuations(runs, root, cap=CAP_T_PLUS):
+    """``runs``, each with its continuation to ``cap`` attached (StoredRun.continued) where one is stored complete
+    under ``root``: the claims then read the decided run (analysis/choices.py ``continued``)."""
+    out = []
+    for r in runs:
+        bedset = r.meta["params"]["preset"]
+        longer = stored.load_run(run_folder(root, bedset, held_name(bedset, r.name, cap)))[0]
+        out.append(replace(r, continued=longer) if longer is not None else r)
+    return out
 
 
 def pairs(cut, held, root):

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from analysis import claims, robustness, style
+from analysis import claims, held, robustness, style
 from store import setups, stored
 from analysis.style import styled, subplots
 
@@ -131,7 +131,7 @@ def grouped(declared, root):
     """({reading: [StoredRun]} of the declared runs complete under ``root``, the declared runs not complete)."""
     found, _ = stored.of_declared(declared, root)
     groups = {}
-    for run in found:
+    for run in held.with_continuations(found, root):
         name = reading_of(run.meta["params"])
         if name is not None:
             groups.setdefault(name, []).append(run)

@@ -15,6 +15,7 @@ class StoredRun:
     meta: dict
     series: dict      # timeseries.csv columns
     profiles: dict    # profiles.csv columns
+    continued: object = None   # the same run held longer (a StoredRun: studies/decided.py), where one is stored
 
     @property
     def case(self):

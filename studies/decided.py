@@ -10,14 +10,14 @@ from store.declare import Run, Study
 from store.stored import of_declared
 from studies import ensemble, quick, table1
 
-CAP_T_PLUS = 300.0
+CAP_T_PLUS = held.CAP_T_PLUS
 BELOW_P_PLUS = 2.0          # where the first window's verdicts move with the analysis (docs/findings.md)
 FAR_P_PLUS = 7.0            # where no trend is expected once the ramp ends
 
 
 def held_to_cap(r):
     """The run ``r`` on its bed, held to the cap (named with its bed set: table1 and quick share descriptions)."""
-    return Run(f"{r.bedset}_{r.description}_to{CAP_T_PLUS:g}", dict(r.params, duration_t_plus=CAP_T_PLUS))
+    return Run(held.held_name(r.bedset, r.description, CAP_T_PLUS), dict(r.params, duration_t_plus=CAP_T_PLUS))
 
 
 def far_short(root):

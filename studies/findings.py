@@ -5,8 +5,8 @@ import functools
 import numpy as np
 
 from engines import units
-from analysis import bed_methods, cessation, claims, contacts, convergence, exponent, figures, flux, onset, readings
-from analysis import reference, robustness, sensitivity, shields, thresholds
+from analysis import bed_methods, cessation, claims, contacts, convergence, exponent, figures, flux, held, onset
+from analysis import readings, reference, robustness, sensitivity, shields, thresholds
 from store import paths, stored
 from store.declare import Study
 import studies.cessation
@@ -31,8 +31,9 @@ SIZE_MODELS = {"C1": "1/sqrt(A)", "C2": "1/A", "C0": "none"}
 
 
 def loaded(root, *declared):
-    """The complete runs under ``root`` of the declared runs of some studies."""
-    return stored.of_declared([r for d in declared for r in d], root)[0]
+    """The complete runs under ``root`` of the declared runs of some studies, each with the run that continues
+    it to the cap attached where one is stored (analysis/held.py)."""
+    return held.with_continuations(stored.of_declared([r for d in declared for r in d], root)[0], root)
 
 
 def at(runs, p_plus=P36, case=5):

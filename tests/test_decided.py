@@ -31,7 +31,22 @@ def test_same_start_holds_for_a_continuation_and_sees_one_sample_changed(tmp_pat
     assert not held.same_start(cut, held_run)
 
 
+def test_a_stored_continuation_is_read_in_place_of_its_cut_run_unless_the_choice_says_otherwise(tmp_path):
+    from analysis import choices
+    from store import stored
+    root = str(tmp_path)
+    synthetic.write_run(root, "quick", 5, 1.4, 0.01, duration=30.0, drift=0.6, name="case5_P1.4_seed1")
+    synthetic.write_run(root, "quick", 5, 1.4, 0.01, duration=300.0, name=held.held_name("quick", "case5_P1.4_seed1"))
+    cut = stored.load_run(f"{root}/quick/runs/case5_P1.4_seed1")[0]
+    [run] = held.with_continuations([cut], root)
+    assert run.continued is not None and run.continued.series["t_plus"][-1] == 300.0
+    assert claims.Ordinate().steady(run).state == "steady"
+    assert claims.Ordinate(chosen=choices.Choices(continued=False)).steady(run).state == "drifting"
+    assert held.with_continuations([cut], str(tmp_path / "elsewhere"))[0].continued is None
+
+
 def direct_state(run, per_slip=False):
+    run = run.continued or run                 # the claims read a run held longer where one is stored
     v = run.series["vt_plus"] / (claims.slip(run) if per_slip else 1.0)
     return steady.steady(run.series["t_plus"], v, run.meta["params"]["ramp_t_plus"]).state
 

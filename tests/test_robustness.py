@@ -38,9 +38,9 @@ def test_a_drifting_run_kept_reverses_the_exponent_and_only_the_choices_that_kee
     n = robust(runs, "n (paper 3)")
     assert n.verdict == claims.AGREES
     assert n.reversals == ("drifting runs kept", PAPERS)       # the paper's measure counts every run
-    assert n.mark == robustness.FRAGILE_MARK and n.holds == (6, 10)   # undecided under the trend test and after t+ = 40
+    assert n.mark == robustness.FRAGILE_MARK and n.holds == (7, 11)   # undecided under the trend test and after t+ = 40
     text = robustness.reversals([("synthetic", [n])], names=["n (paper 3)"])
-    assert f"synthetic, n (paper 3): agrees under 6 of 10 choices; drifting runs kept; {PAPERS}: differs" in text
+    assert f"synthetic, n (paper 3): agrees under 7 of 11 choices; drifting runs kept; {PAPERS}: differs" in text
 
 
 def test_without_the_drifting_run_the_exponent_holds_under_every_choice_that_decides_it(tmp_path):
