@@ -138,6 +138,8 @@ def report(cut, held, far_short, root, out):
     found = [(c, h, n) for c, h, n in every if c is not None and h is not None]
     missing = [n for c, h, n in every if h is None]
     far_held = [h for c, h, _ in found if h.p_plus >= 7]
-    blocks = block("held", found, missing, lambda f, m: states_table(f) + "".join(stored.left_out(m)), figure, out)
+    blocks = block("held", found, missing, lambda f, m: states_table(f) + (
+        f"\n\nStill to run: {len(m)} of the {len(every)} held runs (yade_scripts/decided.table lists them)." if m else ""),
+        figure, out)
     blocks["calibration"] = calibration(decide.far_from_threshold(far_short), far_held)
     return blocks
