@@ -128,7 +128,7 @@ def flux_table(found):
     for d_mm, sized in by_size(found).items():
         for theta in sorted({r["theta"] for r in sized}):
             cells = "; ".join(f"seed {r['seed']}: {_cell(r)}" for r in sized if r["theta"] == theta)
-            lines.append(f"| {d_mm:g} | {theta:g} | {cells} |")
+            lines.append(f"| {d_mm:g} | {theta:.3g} | {cells} |")
     return lines
 
 
@@ -150,7 +150,10 @@ def markdown(found, missing):
             f"| d, mm | theta_c | b (Lobkovsky et al. 2008: {b:g} ± {pm:g}) | fluxes, beds | laminar experiments | "
             "Rice et al. (2017), regime not stated |", "|---|---|---|---|---|---|"]
     rows = [threshold_row(d_mm, sized) for d_mm, sized in by_size(found).items()]
-    return "\n".join(flux_table(found) + head + rows + stored.left_out(missing)) + "\n"
+    older = sum(m.endswith("(no q_star column)") for m in missing)
+    left = [f"Still to run: {len(missing)} of the study's {len(found) + len(missing)} runs (yade_scripts/flux.table), "
+            f"{older} of them watched before runs recorded q*, to be run again."] if missing else []
+    return "\n".join(flux_table(found) + head + rows + [""] * bool(left) + left) + "\n"
 
 
 def for_diagram(found):
