@@ -1,5 +1,5 @@
-"""The runs near the threshold decided, not cut: every run below P+ = 2 whose state enters a claim (table1's,
-and the quick and ensemble studies') made again on its own bed and held to CAP_T_PLUS, so that its state is
+"""The runs near the threshold decided, not cut: every run below P+ = 2 whose state enters a claim (table1's, the
+quick and ensemble studies' and the readings study's, with the lowering readings' at 3.6) made again on its own bed and held to CAP_T_PLUS, so that its state is
 decided (analysis/decide.py: steady, locking, accelerating, or undecided at the cap). Over its first 30 or 60 t+
 each is, bit for bit, the committed run it continues (tests/test_decided.py); the committed run stays, so the
 first window's value stands beside the decided one. Beside them, the quick beds' runs far from the threshold
@@ -8,7 +8,7 @@ and both sets were declared on 2026-12-23, before the runs."""
 from analysis import held
 from store.declare import Run, Study
 from store.stored import of_declared
-from studies import ensemble, quick, table1
+from studies import ensemble, quick, readings, table1
 
 CAP_T_PLUS = held.CAP_T_PLUS
 BELOW_P_PLUS = 2.0          # where the first window's verdicts move with the analysis (docs/findings.md)
@@ -26,9 +26,14 @@ def far_short(root):
 
 
 CUT = tuple(r for s in (quick, ensemble, table1) for r in s.RUNS if r.params["P_plus"] < BELOW_P_PLUS)
+# the readings' own runs below P+ = 2 on the quick beds, and the lowering combination's at 3.6 (its windows
+# drift there): declared on 2026-12-23, after the runs above, to be run after them
+READINGS_CUT = tuple(r for r in readings.ON_QUICK_BEDS if r.description.startswith("readings_") and (
+    r.params["P_plus"] < BELOW_P_PLUS or (r.description.startswith("readings_lowering_") and r.params["P_plus"] == 3.6)))
 CALIBRATION = tuple(r for s in (quick, ensemble) for r in s.RUNS if r.params["P_plus"] >= FAR_P_PLUS)
-RUNS = tuple(held_to_cap(r) for r in CUT + CALIBRATION)
-STUDY = Study("decided", f"the runs below P+ = {BELOW_P_PLUS:g} of table1, quick and ensemble held to "
+CONTINUED = CUT + CALIBRATION + READINGS_CUT            # the committed runs, in the order of their held runs
+RUNS = tuple(held_to_cap(r) for r in CONTINUED)
+STUDY = Study("decided", f"the runs below P+ = {BELOW_P_PLUS:g} of table1, quick, ensemble and readings held to "
               f"{CAP_T_PLUS:g} t+, each state decided; the quick beds' runs at P+ >= {FAR_P_PLUS:g} as long, to "
               f"calibrate the test", RUNS,
-              lambda root, out: held.report(CUT + CALIBRATION, RUNS, far_short(root), root, out))
+              lambda root, out: held.report(CONTINUED, RUNS, far_short(root), root, out))

@@ -12,7 +12,7 @@ from tests import synthetic
 
 
 def committed_pairs():
-    return [(c, h) for c, h, _ in held.pairs(decided.CUT + decided.CALIBRATION, decided.RUNS, paths.REFERENCE)
+    return [(c, h) for c, h, _ in held.pairs(decided.CONTINUED, decided.RUNS, paths.REFERENCE)
             if c is not None and h is not None]
 
 
