@@ -14,7 +14,7 @@ study=""; scheduler=local; args=()
 while [ $# -gt 0 ]; do     # options in any order around the study's name
   case "$1" in
     --scheduler) scheduler=${2:?--scheduler needs local or slurm}; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     --jobs|--results|--partition|--account|--time|--threads|--mem|--signal-lead) args+=("$1" "${2:?$1 needs a value}"); shift 2 ;;
     -*) args+=("$1"); shift ;;
     *) if [ -z "$study" ]; then study=$1; else args+=("$1"); fi; shift ;;
