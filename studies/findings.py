@@ -5,7 +5,7 @@ import functools
 import numpy as np
 
 from engines import units
-from analysis import bed_methods, cessation, claims, contacts, convergence, exponent, figures, flux, held, onset
+from analysis import bed_methods, cessation, choices, claims, contacts, convergence, exponent, figures, flux, held, onset
 from analysis import readings, reference, robustness, sensitivity, shields, thresholds
 from store import paths, stored
 from store.declare import Study
@@ -280,14 +280,22 @@ def budget(root):
 
 
 def steadiness(root):
-    """How many runs near the threshold still drift across their window (analysis/steady.py)."""
+    """How many runs near the threshold still drift across their window, by the 10 % rule and by the trend test
+    (analysis/choices.py), each read from its run held to 300 t+ where one is committed."""
     runs = loaded(root, studies.quick.RUNS, studies.ensemble.RUNS, studies.table1.RUNS)
     near = [r for r in runs if NEAR[0] <= r.p_plus / r.meta["case"]["d_plus"] <= NEAR[1]]
-    states = [VT.steady(r).state for r in near]
-    count = {s: states.count(s) for s in ("steady", "drifting", "locked")}
+    held_longer = sum(r.continued is not None for r in near)
+
+    def count(ordinate):
+        states = [ordinate.steady(r).state for r in near]
+        return {s: states.count(s) for s in ("steady", "drifting", "locked")}
+    rule, test = count(VT), count(claims.Ordinate(chosen=choices.Choices(rule="test")))
     return (f"Of the {len(near)} committed Eq. 9 runs of quick, ensemble and table1 with P/d between {NEAR[0]:.2f} and "
-            f"{NEAR[1]:.2f} (P+ = 1 to 1.6 for Case 5), {count['steady']} are steady, {count['drifting']} still drift across their averaging "
-            f"window and {count['locked']} are locked: a drifting value enters no fit and no claim.")
+            f"{NEAR[1]:.2f} (P+ = 1 to 1.6 for Case 5; {held_longer} of them read held to 300 t+), by the 10 % rule "
+            f"{rule['steady']} are steady, {rule['drifting']} still drift across their averaging window and "
+            f"{rule['locked']} are locked: a drifting value enters no fit and no claim. By the trend test, "
+            f"{test['steady']} are steady, {test['locked']} locked and {test['drifting']} drifting or undecided "
+            "(a quick bed's 30 t+ run is too short for it).")
 
 
 def threshold_table(root):
