@@ -23,6 +23,7 @@ from analysis.style import block, finish, styled, subplots
 from store import stored
 
 MIN_THETAS = 4            # three parameters and one degree of freedom
+MIN_THETAS_FIXED = 3      # b fixed at Lobkovsky et al.'s: two parameters and one degree of freedom
 BOOTSTRAP = 1000
 SEED = 20080605           # the bootstrap's generator: the same interval at every regeneration
 GRID = 400                # theta_c's profile grid, from 0 to the lowest theta fitted
@@ -53,10 +54,16 @@ def _profile(theta, q, grid):
     return rss, b, log_a
 
 
-def fit(points):
+def fit(points, b=None):
     """(theta_c, a, b) of q* = a (theta - theta_c)^b through [(theta, q*)], q* > 0; None with fewer than
-    MIN_THETAS distinct thetas."""
+    MIN_THETAS distinct thetas (MIN_THETAS_FIXED with ``b`` given: then q*^(1/b) is a straight line in theta,
+    and theta_c where it reaches zero)."""
     theta, q = (np.array(v, dtype=float) for v in zip(*points)) if points else (np.array([]), np.array([]))
+    if b is not None:
+        if np.unique(theta).size < MIN_THETAS_FIXED:
+            return None
+        slope, intercept = np.polyfit(theta, q ** (1.0 / b), 1)
+        return float(-intercept / slope), float(slope ** b), float(b)
     if np.unique(theta).size < MIN_THETAS:
         return None
     top = theta.min() * (1 - 1e-6)
@@ -80,14 +87,15 @@ class Threshold:
     beds: int
 
 
-def threshold(rows):
-    """The Threshold of one grain size's flux rows, with the bootstrap over beds; None if it cannot be fitted."""
+def threshold(rows, b=None):
+    """The Threshold of one grain size's flux rows, with the bootstrap over beds (b free, or fixed at ``b``);
+    None if it cannot be fitted."""
     beds = {}
     for r in sorted(rows, key=lambda r: (r["seed"], r["theta"])):
         if fitted(r):
             beds.setdefault(r["seed"], []).append((r["theta"], r["decision"].value))
     points = [pt for b in beds.values() for pt in b]
-    best = fit(points)
+    best = fit(points, b)
     if best is None:
         return None
     rng = np.random.default_rng(SEED)
@@ -95,7 +103,7 @@ def threshold(rows):
     draws = []
     for _ in range(BOOTSTRAP):
         chosen = [beds[keys[k]] for k in rng.integers(len(keys), size=len(keys))]
-        found = fit([b[i] for b in chosen for i in rng.integers(len(b), size=len(b))])
+        found = fit([bed[i] for bed in chosen for i in rng.integers(len(bed), size=len(bed))], b)
         if found is not None:
             draws.append(found)
     d = np.array(draws) if draws else np.full((1, 3), np.nan)
@@ -132,14 +140,21 @@ def flux_table(found):
     return lines
 
 
+def interval_text(law):
+    return f"{law.interval[0]:.3f}-{law.interval[1]:.3f}" if law.beds > 1 else "one bed: no interval"
+
+
 def threshold_row(d_mm, sized):
-    """A size's row of the threshold table: theta_c and b with their intervals, against the experiments."""
-    law = threshold(sized)
+    """A size's row of the threshold table: theta_c and b with their intervals, against the experiments, and
+    theta_c with b fixed at Lobkovsky et al.'s."""
+    law, fixed = threshold(sized), threshold(sized, reference.LOBKOVSKY_FLUX_EXPONENT[0])
+    with_b = f"{fixed.theta_c:.3f} ({interval_text(fixed)})" if fixed else f"fewer than {MIN_THETAS_FIXED} thetas"
     if law is None:
-        return f"| {d_mm:g} | fewer than {MIN_THETAS} thetas with a steady flux | - | {sum(map(fitted, sized))} | - | - |"
+        return (f"| {d_mm:g} | fewer than {MIN_THETAS} thetas with a steady flux | - | {with_b} | "
+                f"{sum(map(fitted, sized))} | - | - |")
     lo, hi = law.interval
-    return (f"| {d_mm:g} | {law.theta_c:.3f} ({lo:.3f}-{hi:.3f}) | {law.b:.2f} ({law.b_interval[0]:.2f}-"
-            f"{law.b_interval[1]:.2f}) | {law.points}, {law.beds} | {shields.laminar_text(lo, hi)} | "
+    return (f"| {d_mm:g} | {law.theta_c:.3f} ({interval_text(law)}) | {law.b:.2f} ({law.b_interval[0]:.2f}-"
+            f"{law.b_interval[1]:.2f}) | {with_b} | {law.points}, {law.beds} | {shields.laminar_text(lo, hi)} | "
             f"{reference.laminar_verdict(lo, hi, reference.REGIME_NOT_STATED)[0][1]} |")
 
 
@@ -147,8 +162,8 @@ def markdown(found, missing):
     b, pm = reference.LOBKOVSKY_FLUX_EXPONENT
     head = ["", "theta_c from q* = a (theta - theta_c)^b, b free, over the steady fluxes above zero (95 %: bootstrap "
             "over beds and, within them, thetas), against the laminar experiments:", "",
-            f"| d, mm | theta_c | b (Lobkovsky et al. 2008: {b:g} ± {pm:g}) | fluxes, beds | laminar experiments | "
-            "Rice et al. (2017), regime not stated |", "|---|---|---|---|---|---|"]
+            f"| d, mm | theta_c | b (Lobkovsky et al. 2008: {b:g} ± {pm:g}) | theta_c with b = {b:g} | fluxes, beds | "
+            "laminar experiments | Rice et al. (2017), regime not stated |", "|---|---|---|---|---|---|---|"]
     rows = [threshold_row(d_mm, sized) for d_mm, sized in by_size(found).items()]
     older = sum(m.endswith("(no q_star column)") for m in missing)
     left = [f"Still to run: {len(missing)} of the study's {len(found) + len(missing)} runs (yade_scripts/flux.table), "

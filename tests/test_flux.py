@@ -44,3 +44,13 @@ def test_the_threshold_is_below_every_theta_it_is_fitted_to():
     rows = flux_rows(0.0, 1.0, 1.0, (0.1, 0.12, 0.14, 0.16), (1, 2, 3), 0.05, rng)
     law = flux.threshold(rows)
     assert 0.0 <= law.theta_c < 0.1
+
+
+def test_with_the_exponent_fixed_three_thetas_give_the_threshold():
+    thetas = np.array([0.08, 0.12, 0.16])
+    found = flux.fit(list(zip(thetas, 2.0 * (thetas - 0.06) ** 1.75)), b=1.75)
+    assert found == pytest.approx((0.06, 2.0, 1.75), rel=1e-6)
+    rng = np.random.default_rng(10)
+    law = flux.threshold(flux_rows(0.06, 2.0, 1.75, (0.08, 0.12, 0.16), (1, 2, 3), 0.1, rng), b=1.75)
+    assert law.interval[0] <= 0.06 <= law.interval[1] and law.b == 1.75
+    assert flux.threshold(flux_rows(0.06, 2.0, 1.75, (0.08, 0.12, 0.16), (1, 2, 3), 0.1, rng)) is None   # b free
