@@ -153,6 +153,9 @@ def threshold_row(d_mm, sized):
         return (f"| {d_mm:g} | fewer than {MIN_THETAS} thetas with a steady flux | - | {with_b} | "
                 f"{sum(map(fitted, sized))} | - | - |")
     lo, hi = law.interval
+    if law.beds < 2:                # a bed-to-bed interval is what the comparison is judged on
+        return (f"| {d_mm:g} | {law.theta_c:.3f} (one bed: no interval) | {law.b:.2f} | {with_b} | {law.points}, 1 | "
+                "not judged on one bed | not judged on one bed |")
     return (f"| {d_mm:g} | {law.theta_c:.3f} ({interval_text(law)}) | {law.b:.2f} ({law.b_interval[0]:.2f}-"
             f"{law.b_interval[1]:.2f}) | {with_b} | {law.points}, {law.beds} | {shields.laminar_text(lo, hi)} | "
             f"{reference.laminar_verdict(lo, hi, reference.REGIME_NOT_STATED)[0][1]} |")
@@ -172,11 +175,12 @@ def markdown(found, missing):
 
 
 def for_diagram(found):
-    """[(d_mm, R*, theta_c, interval)] of each size whose threshold can be fitted, for the Shields diagram."""
+    """[(d_mm, R*, theta_c, interval)] of each size whose threshold can be fitted over two beds or more, for the
+    Shields diagram."""
     out = []
     for d_mm, sized in by_size(found).items():
         law = threshold(sized)
-        if law is not None:
+        if law is not None and law.beds > 1:
             out.append((d_mm, float(np.mean([r["r_star"] for r in sized])), law.theta_c, law.interval))
     return out
 
