@@ -118,7 +118,7 @@ def fit_points(runs, ordinate, below=reference.FIT_BELOW_P_PLUS):
     return beds, drifting
 
 
-def _line(points):
+def line(points):
     """(n, C, C of n = 3) of the least-squares line ln v = ln C + n ln P+ through [(P+, v)]."""
     p, v = np.log(np.array(points).T)
     dp = p - p.mean()
@@ -162,7 +162,7 @@ def _bootstrapped(beds):
     points = [pt for b in beds.values() for pt in b]
     if len({p for p, _ in points}) < 2:
         return None
-    n, c, c3 = _line(points)
+    n, c, c3 = line(points)
     rng = np.random.default_rng(SEED)
     keys = sorted(beds)
     sizes = [len(beds[k]) for k in keys]

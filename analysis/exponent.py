@@ -40,7 +40,7 @@ def points(runs, ordinate, low=0.0, below=reference.FIT_BELOW_P_PLUS):
 
 
 def _slope(pts):
-    return claims._line(pts)[0] if len({p for p, _ in pts}) >= 2 else np.nan
+    return claims.line(pts)[0] if len({p for p, _ in pts}) >= 2 else np.nan
 
 
 def by_cases(nested, draws=BOOTSTRAP, seed=SEED):

@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from analysis import decide, steady
+from analysis import decide, figures, steady
 from analysis.style import block, styled, subplots
 from store import stored
 from store.paths import run_folder
@@ -42,10 +42,6 @@ def decision(run, window=decide.DEFAULT_WINDOW):
     return decide.decide(t, v, run.meta["params"]["ramp_t_plus"], window)
 
 
-def old_state(run):
-    return steady.steady(run.series["t_plus"], run.series["vt_plus"], run.meta["params"]["ramp_t_plus"]).state
-
-
 def same_start(cut, held):
     """Whether the held run's samples up to the cut run's end equal the cut run's, bit for bit, in every column
     the cut run has."""
@@ -63,7 +59,7 @@ def states_table(found):
     for cut, held, _ in found:
         first, last = decision(cut), decision(held)
         decay = f"{last.decay_t_plus:.3g}" if np.isfinite(last.decay_t_plus) else "-"
-        lines.append(f"| {held.name} | {held.p_plus:g} | {_value(first)}, {old_state(cut)}, {first.state} | "
+        lines.append(f"| {held.name} | {held.p_plus:g} | {_value(first)}, {figures.steady_of(cut).state}, {first.state} | "
                      f"{held.series['t_plus'][-1]:g} | {_value(last)}, {last.state} | {decay} | "
                      f"{'yes' if same_start(cut, held) else 'NO'} |")
     return "\n".join(lines)
