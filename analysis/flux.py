@@ -198,10 +198,12 @@ def figure(found):
                 label=f"d = {d_mm:g} mm")
         ax.plot([r["theta"] for r in rest], [floor] * len(rest), marker, color=colour, mfc="none", ms=4)
         law = threshold(sized)
-        if law is not None:
-            theta = np.linspace(law.theta_c * 1.001, max(r["theta"] for r in sized), 100)
-            ax.plot(theta, law.a * (theta - law.theta_c) ** law.b, "-", color=colour, lw=0.8,
-                    label=f"fit, theta_c = {law.theta_c:.3f}")
+        if law is not None:          # drawn down to a hundredth of the least flux: the extrapolation's tail
+            theta = np.linspace(law.theta_c * 1.001, max(r["theta"] for r in sized), 400)
+            q = law.a * (theta - law.theta_c) ** law.b
+            shown = q >= 0.01 * min(r["decision"].value for r in ok)
+            ax.plot(theta[shown], q[shown], "-", color=colour, lw=0.8,
+                    label=f"fit, theta_c = {law.theta_c:.3f}" + (" (one bed)" if law.beds < 2 else ""))
     return finish(fig, ax, "$\\theta$", "$q^*$ (open: at rest)", yscale="log", legend=5)
 
 
