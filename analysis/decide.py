@@ -168,12 +168,13 @@ def windows_of(run, window=DEFAULT_WINDOW):
 
 
 def false_alarms(series):
-    """(tested, flagged at ALPHA, the z-scores' standard deviation) over (t, v) windows without a trend; a
-    window too short to test (fewer than MIN_BATCHES batches) is not tested."""
+    """(tested, flagged at ALPHA, the z-scores' sample standard deviation, nan below two) over (t, v) windows
+    without a trend; a window too short to test (fewer than MIN_BATCHES batches) is not tested."""
     lines = [trend(t, v) for t, v in series]
     tested = [line for line in lines if line.batches >= MIN_BATCHES]
     flagged = sum(line.p_value < ALPHA for line in tested)
-    return len(tested), flagged, float(np.std([line.z for line in tested])) if tested else float("nan")
+    spread = float(np.std([line.z for line in tested], ddof=1)) if len(tested) > 1 else float("nan")
+    return len(tested), flagged, spread
 
 
 def power(series, drift):

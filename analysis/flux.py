@@ -9,6 +9,8 @@ zero.
 - The fit: for each theta_c below the lowest theta fitted, ln q* = ln a + b ln(theta - theta_c) by least squares;
   theta_c minimises the residual (profile least squares, MIN_THETAS distinct thetas at least). Its interval: a
   bootstrap over the beds (seeds) and, within each drawn bed, its thetas, as analysis/claims.py's power law.
+  A bed enters the fit once it has steady fluxes at MIN_THETAS thetas of its own (MIN_THETAS_FIXED with b
+  fixed), so that every draw can be fitted (a rule added on 2026-12-23, when the second bed had one theta).
 - The bed-height offset of Lobkovsky et al. (half a grain) changes nothing here: the coupled flow imposes its
   stress at the lid, the same at every height above the grains, so theta does not depend on where the bed's
   surface is put. Their theta came from the flow rate and the fluid depth, which the offset changes.
@@ -89,11 +91,14 @@ class Threshold:
 
 def threshold(rows, b=None):
     """The Threshold of one grain size's flux rows, with the bootstrap over beds (b free, or fixed at ``b``);
-    None if it cannot be fitted."""
+    None if it cannot be fitted. A bed enters once its own steady fluxes could fix the fit (MIN_THETAS
+    distinct thetas, MIN_THETAS_FIXED with b fixed): a bed of fewer would leave a draw of it alone unfitted."""
     beds = {}
     for r in sorted(rows, key=lambda r: (r["seed"], r["theta"])):
         if fitted(r):
             beds.setdefault(r["seed"], []).append((r["theta"], r["decision"].value))
+    least = MIN_THETAS if b is None else MIN_THETAS_FIXED
+    beds = {seed: points for seed, points in beds.items() if len({t for t, _ in points}) >= least}
     points = [pt for b in beds.values() for pt in b]
     best = fit(points, b)
     if best is None:

@@ -76,7 +76,11 @@ def late_windows(runs):
     out = []
     for r in runs:
         t, v = r.series["t_plus"], r.series["vt_plus"]
-        out += [(t[(t >= a) & (t <= b)], v[(t >= a) & (t <= b)]) for a, b in LATE_WINDOWS if t[-1] >= b]
+        half = 0.5 * float(np.median(np.diff(t)))   # t+ lands on the sampling grid only to round-off
+        for a, b in LATE_WINDOWS:
+            inside = (t >= a - half) & (t < b + half)
+            if t[-1] >= b - half:
+                out.append((t[inside], v[inside]))
     return out
 
 
@@ -90,7 +94,8 @@ def calibration_rows(sets):
         lo, hi = decide.binomial_interval(flagged, tested) if tested else (np.nan, np.nan)
         rate = f"{flagged / tested:.2f} ({lo:.2f}-{hi:.2f})" if tested else "-"
         old = sum(old_flags(t, v) for t, v in series)
-        lines.append(f"| {label} | {len(series)} | {tested} | {flagged} | {rate} | {spread:.2f} | {old} of {len(series)} |")
+        spread_text = f"{spread:.2f}" if np.isfinite(spread) else "-"
+        lines.append(f"| {label} | {len(series)} | {tested} | {flagged} | {rate} | {spread_text} | {old} of {len(series)} |")
     return "\n".join(lines)
 
 

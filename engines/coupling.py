@@ -66,6 +66,8 @@ class HydroParams:
     refresh_s: float = 0.0         # the refresh interval (s), coupled flow only
     stress_step: float = 0.0       # the lid's stress lowered by this fraction of its first value every step (coupled
     stress_step_t_plus: float = 50.0   # flow only; engines/profile.py stress_steps): a cessation run; 0: held
+    age_fraction: float = 1.0      # the lid's stress this fraction of its own through the ramp and age_t_plus of
+    age_t_plus: float = 0.0        # the weaker flow's wall units (coupled flow only; profile.aged_level): 1: no age
     sweeps: dict = None            # engines/sweeps.py's Sweeps record, with u_star and wall_unit (m): events on
 
     def validate(self):
@@ -81,6 +83,9 @@ class HydroParams:
             raise ValueError("fluid_grid: a coupled flow needs refresh_s > 0 and at least 2 cells")
         if self.stress_step and self.fluid_grid is None:
             raise ValueError(f"stress_step: {self.stress_step!r} not allowed without a coupled flow (allowed: 0)")
+        if self.age_fraction != 1 and (self.fluid_grid is None or self.stress_step or not 0 < self.age_fraction < 1):
+            raise ValueError(f"age_fraction: {self.age_fraction!r} not allowed (allowed: 1, or 0 to 1 with a coupled "
+                             "flow held after its age, no stress_step)")
         return self
 
 
@@ -157,8 +162,13 @@ class Coupling:
         """The stress at the lid (Pa) ``ahead_s`` from now: rho u*^2, ramped and lowered step by step."""
         p = self.params
         t_plus = (O.time + ahead_s - p.flow_start) / p.time_unit
-        return p.wall_stress * float(profile.ramp(t_plus, p.ramp_t_plus, p.ramp_shape)) * \
-            float(profile.stress_steps(t_plus, p.ramp_t_plus, p.stress_step, p.stress_step_t_plus))
+        return p.wall_stress * float(profile.ramp(t_plus, p.ramp_t_plus, p.ramp_shape)) * self.stress_level(t_plus)
+
+    def stress_level(self, t_plus):
+        """The lid stress's factor at t+ (ramp apart): a cessation run's steps, a bed-age run's weaker flow first."""
+        p = self.params
+        return float(profile.stress_steps(t_plus, p.ramp_t_plus, p.stress_step, p.stress_step_t_plus)) * \
+            float(profile.aged_level(t_plus, p.ramp_t_plus, p.age_fraction, p.age_t_plus))
 
     def ramp_factor(self):
         p = self.params
@@ -251,9 +261,10 @@ class Coupling:
             eps = np.maximum(1.0 - self.phi_fixed_cells - self._cells(z, 0.5 * self.diameter), MIN_EPS)
             area = O.cell.hSize[0, 0] * O.cell.hSize[1, 1]
             ramp = float(profile.ramp((O.time + p.refresh_s - p.flow_start) / p.time_unit, p.ramp_t_plus, p.ramp_shape))
-            if "steady" not in self.state:           # F1's steady state over the bed at rest, full stress
-                self.state["steady"] = fluid1d.step(g, np.zeros(g.n), eps, STEADY_S, p.rho_fluid, p.mu, p.wall_stress,
-                                                    area, z, c, np.zeros(len(z))).U.tolist()
+            if "steady" not in self.state:           # F1's steady state over the bed at rest, at the first stress
+                self.state["steady"] = fluid1d.step(g, np.zeros(g.n), eps, STEADY_S, p.rho_fluid, p.mu,
+                                                    p.wall_stress * self.stress_level(0.0), area, z, c,
+                                                    np.zeros(len(z))).U.tolist()
             if ramp < 1.0:                           # the start-up: that state, ramped, as a prescribed flow
                 self.state.update(U=(ramp * np.asarray(self.state["steady"])).tolist(), eps=eps.tolist())
             else:
@@ -294,14 +305,14 @@ class Coupling:
         return force, forces.viscous_torque(spin, vort, self.diameter, self.fluid)
 
     def _lower_step(self, imp):
-        """At a cessation run's step down, the whole fluid to the new stress at once: its velocity times the ratio
-        of the new level to the last (the steady flow is linear in the stress over a bed at rest). Lowered from
-        the lid alone, the change would take the domain's viscous time, ~10^4 t+, to reach the bed; an experiment
-        lowers its flow and waits for it. The momentum so taken out is the budget's ``rescale_impulse``."""
+        """At a cessation run's step down (or a bed-age run's step up), the whole fluid to the new stress at once:
+        its velocity times the ratio of the new level to the last (the steady flow is linear in the stress over a
+        bed at rest). Changed from the lid alone, the change would take the domain's viscous time, ~10^4 t+, to
+        reach the bed; an experiment sets its flow and waits for it. The momentum so changed is the budget's
+        ``rescale_impulse``."""
         p = self.params
-        level = float(profile.stress_steps((O.time + p.refresh_s - p.flow_start) / p.time_unit, p.ramp_t_plus,
-                                           p.stress_step, p.stress_step_t_plus))
-        last = self.state.get("stress_level", 1.0)
+        level = self.stress_level((O.time + p.refresh_s - p.flow_start) / p.time_unit)
+        last = self.state.get("stress_level", self.stress_level(0.0))
         if level == last:
             return
         before = np.asarray(self.state["U"])

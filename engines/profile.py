@@ -82,3 +82,19 @@ def stress_steps(t_plus, ramp_t_plus, step_fraction, step_t_plus):
     if step_fraction == 0:
         return np.ones_like(np.asarray(t_plus, dtype=float))
     return 1.0 - step_index(t_plus, ramp_t_plus, step_fraction, step_t_plus) * step_fraction
+
+
+def age_end(ramp_t_plus, age_fraction, age_t_plus):
+    """The t+ at which a bed's ageing under a weaker flow ends: the ramp, then ``age_t_plus`` in the wall units of
+    the ageing flow's own u* (u*^2 is proportional to the stress, as in step_ends)."""
+    return ramp_t_plus + age_t_plus / age_fraction
+
+
+def aged_level(t_plus, ramp_t_plus, age_fraction, age_t_plus):
+    """The factor on the lid's stress of a run whose bed ages first under a weaker flow (a bed-age run):
+    ``age_fraction`` (theta_age / theta) through the ramp and the age (age_end), then 1; age_fraction = 1:
+    exactly 1 (no ageing)."""
+    t = np.asarray(t_plus, dtype=float)
+    if age_fraction == 1:
+        return np.ones_like(t)
+    return np.where(t < age_end(ramp_t_plus, age_fraction, age_t_plus), age_fraction, 1.0)

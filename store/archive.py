@@ -28,10 +28,11 @@ from store import paths, results, setups
 RUN_FILES = ("timeseries.csv", "profiles.csv", "meta.json")     # meta.json, the status, last
 GZIPPED = ("timeseries.csv",)     # kept in reference/ as NAME.gz (store/results.py reads either)
 BED_FILES = ("bed.json",)
-SCENE = "bed.yade.gz"
 SCENE_LIMIT = 1_000_000    # bytes: the study's 851-sphere beds (0.86 MB) are kept, a 1 600-sphere bed is not
+COMPACT_LIMIT = 8_000_000  # bytes: a compact bed (yade_scripts/compact_bed.py) up to the 80 x 48 d cell's
 SURFACE = "surface.csv"    # the bed's column tops (yade_scripts/bed_surface.py), small at every size
-BED_EXTRAS = ((SCENE, SCENE_LIMIT), (SURFACE, float("inf")))   # copied where present, below the size
+BED_EXTRAS = ((paths.BED_SCENE, SCENE_LIMIT), (paths.BED_COMPACT, COMPACT_LIMIT), (SURFACE, float("inf")))
+# copied where present, below the size
 
 
 def clean(meta):
@@ -128,11 +129,11 @@ def harvest(results_root, presets=None, reference=paths.REFERENCE):
 
 def _copy_extras(folder, target, limit=True, scene=True):
     """A bed's optional files (BED_EXTRAS) that ``target`` lacks, below their size limits; the
-    scene only with ``scene`` (not for a bed derived from another, which build_bed.py --from
+    bed's state (scene or compact) only with ``scene`` (not for a bed derived from another, which build_bed.py --from
     remakes from its base's, nor for a bed set that keeps none)."""
     for name, size in BED_EXTRAS:
         path = os.path.join(folder, name)
-        if not scene and name == SCENE:
+        if not scene and name in (paths.BED_SCENE, paths.BED_COMPACT):
             continue
         if os.path.exists(path) and (not limit or os.path.getsize(path) < size) and \
                 not os.path.exists(os.path.join(target, name)):

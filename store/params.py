@@ -70,6 +70,11 @@ SPEC = {
                              _number(0, 1)),
     "stop_step_t_plus": Param(50.0, "length of a cessation run's step in the wall units of its own u*, t+",
                               "1 <= stop_step_t_plus <= 10000", _number(1, 1e4)),
+    "age_theta": Param(0.0, "Shields number of a weaker coupled flow the bed ages under first, through the ramp and "
+                       "age_t_plus, before the run's own (a bed-age run, engines/profile.py aged_level; 0: none)",
+                       "0 <= age_theta < the case's theta, with profile coupled and no stop_step_theta", _number(0, 1)),
+    "age_t_plus": Param(100.0, "how long the bed ages after the ramp, in the wall units of the weaker flow's own u*, t+",
+                        "1 <= age_t_plus <= 10000", _number(1, 1e4)),
     "permeability": Param("drag", "permeability of the Brinkman profile", ", ".join(brinkman.LAWS), _one_of(brinkman.LAWS)),
     "fluid_dz_d": Param(0.1, "cell height of the coupled flow's grid, d", "0.01 <= fluid_dz_d <= 1", _number(0.01, 1.0)),
     "sweep_amplitude": Param(0.0, "sweep events' streamwise excess at the top of the viscous layer, u* (0: none)",
@@ -140,6 +145,8 @@ def check(row):
                              f"default; Eq. 9's readings apply to profile 'exponential' only)")
     if values["stop_step_theta"]:
         check_steps(values)
+    if values["age_theta"]:
+        check_age(values)
     if values["remake_contacts"] and values["law"] != "hertz":
         raise ValueError(f"remake_contacts: 1 not allowed with law {values['law']!r} (allowed: 0; the linear law's "
                          f"contact history cannot be set from Python)")
@@ -155,6 +162,14 @@ def check_steps(values):
     if values["profile"] != "coupled":
         raise ValueError(f"stop_step_theta: {values['stop_step_theta']!r} not allowed with profile {values['profile']!r} "
                          f"(allowed: 0; the lid's stress is the coupled flow's)")
+
+
+def check_age(values):
+    """A bed-age run's weaker flow is the coupled flow's, below the run's own theta, and no cessation run's."""
+    theta = run_case(values).shields
+    if values["profile"] != "coupled" or values["stop_step_theta"] or not values["age_theta"] < theta:
+        raise ValueError(f"age_theta: {values['age_theta']!r} not allowed (allowed: 0, or below the case's theta "
+                         f"{theta:.4g} with profile coupled and no stop_step_theta)")
 
 
 CONTACT_FIELDS = tuple(f.name for f in fields(Contacts))     # each has its SPEC entry above

@@ -31,6 +31,18 @@ def bed_folder(root, bedset, case, seed, u_star=0.0, contacts=None, d_mm=0.0):
     return os.path.join(root, bedset, "beds", f"case{case}{tag}_seed{seed}")
 
 
+BED_SCENE, BED_COMPACT = "bed.yade.gz", "bed.npz"  # a bed's state: its YADE scene, or its arrays (yade_scripts/compact_bed.py)
+
+
+def bed_state(folder):
+    """The file of ``folder`` that holds its bed's state: the scene where there is one, else the compact
+    state; None if neither is there."""
+    for name in (BED_SCENE, BED_COMPACT):
+        if os.path.exists(os.path.join(folder, name)):
+            return os.path.join(folder, name)
+    return None
+
+
 def run_folder(root, bedset, description):
     return os.path.join(root, bedset, "runs", description)
 

@@ -15,7 +15,7 @@ import re
 HERE = os.path.dirname(os.path.abspath(__file__))
 # the order the README and `studies list` give the studies in; a study not named here follows, by name
 ORDER = ("smoke", "quick", "ensemble", "table1", "paper", "readings", "sensitivity", "convergence", "contacts",
-         "settling", "shields", "onset", "flux", "cessation", "decided", "sweeps", "coupled", "surface", "penetration",
+         "settling", "shields", "onset", "flux", "bed_age", "cessation", "decided", "sweeps", "coupled", "surface", "penetration",
          "findings", "benchmarks")
 DECLARES = re.compile(r"^STUDY\s*=", re.M)
 

@@ -53,9 +53,8 @@ def pending(study, root="results"):
 
 
 def beds_to_build(rows, root="results"):
-    """The beds ``rows`` need that have no saved scene yet, sorted."""
-    return sorted(b for b in {bed_of(r) for r in rows}
-                  if not os.path.exists(os.path.join(bed_folder(root, *b), "bed.yade.gz")))
+    """The beds ``rows`` need that have no saved state yet (scene or compact), sorted."""
+    return sorted(b for b in {bed_of(r) for r in rows} if paths.bed_state(bed_folder(root, *b)) is None)
 
 
 def bed_command(bed, root="results"):

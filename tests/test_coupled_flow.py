@@ -60,6 +60,21 @@ def test_a_cessation_runs_lid_stress_drops_step_by_step_and_the_fluids_momentum_
     assert budget["rescale_impulse"] < 0 and budget["wall_impulse"] < 0.8 * budget["refreshes"] * hydro.refresh_s * hydro.wall_stress
 
 
+@pytest.mark.parametrize("refreshes, factor", [(2, 0.5), (12, 1.0)])
+def test_a_bed_age_runs_flow_starts_at_the_weaker_stress_and_steps_up_to_its_own(smoke_study, refreshes, factor):
+    # theta_age half the run's: 0.025 t+ of its own u* end 0.05 t+ after the ramp, between 2 and 12 refreshes
+    bed, hydro, now = coupled_smoke_run(smoke_study.root, refreshes, age_theta=0.5 * CASE.shields, age_t_plus=0.025)
+    assert hydro.age_fraction == pytest.approx(0.5)
+    assert now.lid_stress() == pytest.approx(hydro.wall_stress * factor, rel=1e-12)
+    z0, dz, n = hydro.fluid_grid
+    above = np.linspace(bed["surface_m"]["max"] + 2 * CASE.d, z0 + (n - 1.5) * dz, 20)
+    shear = np.diff(now.fluid_velocity(above)) / np.diff(above)
+    assert np.allclose(shear, factor * CASE.shear_rate, rtol=1e-3)    # never the full stress before the age ends
+    budget = now.budget()
+    assert abs(budget["residual"]) < 1e-9
+    assert (budget.get("rescale_impulse", 0.0) > 0) == (factor == 1.0)
+
+
 def permanent_forces(ids):
     """The permanent forces of the scene now: the forces after a step in which only the ForceResetter
     runs (in a scene just loaded that has none, O.forces.permF reads past its end and crashes YADE)."""

@@ -71,3 +71,13 @@ def test_the_trend_switch_counts_only_beds_whose_two_runs_are_decided():
         assert named == decided_beds
     else:
         assert claim.verdict == claims.UNDECIDED and not named
+
+
+def test_a_held_run_ending_a_round_off_short_of_its_cap_gives_both_late_windows(tmp_path):
+    from store import stored
+    path = synthetic.write_run(str(tmp_path), "quick", 5, 7.1, 4.7, duration=300.0, name="held")
+    run = stored.load_run(path)[0]
+    run.series["t_plus"] = run.series["t_plus"] * (1.0 - 1e-11)     # as a run's t+ sums its steps
+    windows = held.late_windows([run])
+    assert len(windows) == len(held.LATE_WINDOWS)
+    assert all(abs(t[0] - a) < 0.5 and abs(t[-1] - b) < 0.5 for (t, _), (a, b) in zip(windows, held.LATE_WINDOWS))

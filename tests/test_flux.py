@@ -54,3 +54,11 @@ def test_with_the_exponent_fixed_three_thetas_give_the_threshold():
     law = flux.threshold(flux_rows(0.06, 2.0, 1.75, (0.08, 0.12, 0.16), (1, 2, 3), 0.1, rng), b=1.75)
     assert law.interval[0] <= 0.06 <= law.interval[1] and law.b == 1.75
     assert flux.threshold(flux_rows(0.06, 2.0, 1.75, (0.08, 0.12, 0.16), (1, 2, 3), 0.1, rng)) is None   # b free
+
+
+def test_a_bed_with_fewer_thetas_than_a_fit_needs_enters_neither_the_fit_nor_the_count_of_beds():
+    rng = np.random.default_rng(11)
+    full = flux_rows(0.06, 2.0, 1.75, (0.08, 0.1, 0.12, 0.14, 0.16), (1,), 0.05, rng)
+    one = flux_rows(0.06, 2.0, 1.75, (0.16,), (2,), 0.05, rng)
+    assert flux.threshold(full + one) == flux.threshold(full) and flux.threshold(full + one).beds == 1
+    assert flux.threshold(full + one, b=1.75).beds == 1 and flux.for_diagram(full + one) == []

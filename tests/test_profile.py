@@ -71,3 +71,11 @@ def test_a_cessation_runs_steps_each_last_the_same_t_plus_of_their_own_u_star():
 def test_a_flow_held_has_its_stress_factor_exactly_one():
     t = np.linspace(0.0, 500.0, 101)
     assert np.array_equal(profile.stress_steps(t, 20.0, 0.0, 50.0), np.ones_like(t))
+
+
+def test_a_bed_age_lasts_its_t_plus_in_the_weaker_flows_own_wall_units_then_the_stress_is_the_runs():
+    end = profile.age_end(20.0, 0.5, 100.0)
+    assert end == 220.0                                          # u*^2 proportional to the stress: 100 / 0.5
+    t = np.array([0.0, 20.0, end - 1e-9, end, 1e4])
+    assert profile.aged_level(t, 20.0, 0.5, 100.0).tolist() == [0.5, 0.5, 0.5, 1.0, 1.0]
+    assert np.array_equal(profile.aged_level(t, 20.0, 1.0, 100.0), np.ones_like(t))   # no age: exactly one

@@ -76,3 +76,14 @@ def test_the_readings_are_refused_where_they_mean_nothing():
     defaults = params.check({})
     assert (defaults["drag_law"], defaults["buoyancy"], defaults["fluid_velocity"], defaults["conc_cell_d"],
             defaults["fluid_grid_d"]) == ("difelice", 1, "interstitial", 0.0, 0.0)
+
+
+def test_a_bed_age_is_refused_unless_a_coupled_flow_below_the_runs_theta_holds_it():
+    theta = params.run_case(params.check({})).shields
+    aged = dict(profile="coupled", age_theta=0.5 * theta)
+    assert params.check(aged)["age_theta"] == 0.5 * theta
+    for bad in (dict(aged, profile="exponential"), dict(aged, age_theta=theta), dict(aged, stop_step_theta=0.01)):
+        with pytest.raises(ValueError, match="^age_theta: .* not allowed"):
+            params.check(bad)
+    with pytest.raises(ValueError, match="^age_t_plus:"):
+        params.check(dict(aged, age_t_plus=0.5))

@@ -110,19 +110,33 @@ def test_a_bed_scene_is_kept_only_below_the_size_limit_not_for_a_derived_bed_nor
         folder = root / preset / "beds" / name
         folder.mkdir(parents=True)
         results.write_json(str(folder / "bed.json"), dict(extra, status="settled"))
-        (folder / archive.SCENE).write_bytes(b"x" * size)
+        (folder / paths.BED_SCENE).write_bytes(b"x" * size)
     archive.harvest(str(root), reference=ref)
     beds = os.path.join(ref, "quick", "beds")
-    assert sorted(os.listdir(os.path.join(beds, "case5_seed1"))) == ["bed.json", archive.SCENE]
+    assert sorted(os.listdir(os.path.join(beds, "case5_seed1"))) == ["bed.json", paths.BED_SCENE]
     assert os.listdir(os.path.join(beds, "case5_seed2")) == ["bed.json"]
     assert os.listdir(os.path.join(beds, "case5_E10_seed1")) == ["bed.json"]
     assert os.listdir(os.path.join(ref, "quicklong", "beds", "case5_seed1")) == ["bed.json"]
     restored = tmp_path / "fresh"
     archive.restore(str(restored), "quick", reference=ref)
-    assert (restored / "quick" / "beds" / "case5_seed1" / archive.SCENE).read_bytes() == b"x" * 1000
+    assert (restored / "quick" / "beds" / "case5_seed1" / paths.BED_SCENE).read_bytes() == b"x" * 1000
 
 
 def test_reference_keeps_no_scene_of_a_preset_that_keeps_none():
-    kept = glob.glob(os.path.join(paths.REFERENCE, "*", "beds", "*", archive.SCENE))
+    kept = glob.glob(os.path.join(paths.REFERENCE, "*", "beds", "*", paths.BED_SCENE))
     refused = [k for k in kept if not setups.BEDSETS[k.split(os.sep)[-4]].keep_scenes]
     assert not refused, f"scenes of a bed set that keeps none: {refused}"
+
+
+def test_a_committed_bed_stays_a_scene_only_where_a_committed_run_keeps_its_loaded_contacts():
+    """A bed's compact state reproduces only runs that remake their contacts (yade_scripts/compact_bed.py): a
+    committed scene is kept for the runs that do not; a bed whose every run remakes them is stored compact."""
+    uses = {}
+    for meta_path in glob.glob(os.path.join(paths.REFERENCE, "*", "runs", "*", "meta.json")):
+        meta = results.read_json(meta_path)
+        bed = os.sep.join(meta["bed"]["folder"].rstrip(os.sep).split(os.sep)[-3:])
+        uses.setdefault(bed, []).append(bool(meta["params"].get("remake_contacts", 0)))
+    scenes = [os.sep.join(p.split(os.sep)[-4:-1])
+              for p in glob.glob(os.path.join(paths.REFERENCE, "*", "beds", "*", paths.BED_SCENE))]
+    movable = [s for s in scenes if s in uses and all(uses[s])]
+    assert not movable, f"beds whose every committed run remakes its contacts, kept as scenes: {movable}"

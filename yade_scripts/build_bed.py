@@ -45,7 +45,7 @@ def _threads(argv):
 
 if _threads(sys.argv[1:]):
     os.environ["OMP_NUM_THREADS"] = _threads(sys.argv[1:])
-from store import params  # noqa: E402
+from store import params, paths  # noqa: E402
 from store.setups import BEDSETS, bedset  # noqa: E402
 from yade_scripts import preemption, scene, settling  # noqa: E402  (imports YADE)
 from yade import O, pack, utils, Vector3  # noqa: E402
@@ -273,7 +273,7 @@ def make(args, wait=False):
         raise SystemExit(f"bed: another process is building {args.out}; not started")
     bed_json = os.path.join(args.out, "bed.json")
     old = results.read_json(bed_json) if os.path.exists(bed_json) else {}
-    if old.get("status", SETTLED) == SETTLED and os.path.exists(os.path.join(args.out, "bed.yade.gz")):
+    if old.get("status", SETTLED) == SETTLED and paths.bed_state(args.out) is not None:
         print(f"bed: {args.out} is already settled; not built again", flush=True)
         return
     resuming = os.path.exists(os.path.join(args.out, settling.SETTLING))

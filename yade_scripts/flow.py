@@ -9,8 +9,8 @@ import warnings
 
 import numpy as np
 
-from store import params
-from yade_scripts import scene
+from store import params, paths
+from yade_scripts import compact_bed, scene
 from yade import O
 
 from store import results
@@ -25,7 +25,7 @@ PROFILE_ABOVE_D = 4.0     # profiles reach this many d above the bed surface
 def check_bed(folder, case, contacts=Contacts()):
     """The bed record of ``folder``; SystemExit naming what is wrong if the bed is missing, not
     settled or of another case or other contacts. Reads only."""
-    path = os.path.join(folder, "bed.yade.gz")
+    path = bed_path(folder)
     record = os.path.join(folder, "bed.json")
     bed = results.read_json(record) if os.path.exists(record) else None
     row = units.case(case.case, case.convention)
@@ -49,10 +49,23 @@ def check_bed(folder, case, contacts=Contacts()):
     return bed
 
 
-def load_bed(folder, case, contacts=Contacts()):
-    """O.load the bed in ``folder`` after check_bed; returns its record."""
+def bed_path(folder):
+    """The file of the bed's state in ``folder`` (paths.bed_state), its scene's name if there is none."""
+    return paths.bed_state(folder) or os.path.join(folder, paths.BED_SCENE)
+
+
+def load_bed(folder, case, contacts=Contacts(), remake_contacts=False):
+    """O.load the bed in ``folder`` after check_bed, or rebuild it from its compact state (compact_bed.py),
+    which only a run that remakes its contacts can start from; returns its record."""
     bed = check_bed(folder, case, contacts)
-    O.load(os.path.join(folder, "bed.yade.gz"))
+    path = bed_path(folder)
+    if path.endswith(paths.BED_COMPACT):
+        if not remake_contacts:
+            raise SystemExit(f"remake_contacts: the bed {path} is stored compact, its contacts remade; "
+                             "a run from it must remake its own (remake_contacts 1)")
+        compact_bed.rebuild(path)
+    else:
+        O.load(path)
     return bed
 
 
@@ -109,13 +122,15 @@ def grid_table(case, bed, surface, p_plus, grid_d):
 
 def hydro_params(case, bed, surface, p_plus, profile_kind="exponential", permeability="drag", iter_period=50,
                  fluid_dz_d=0.1, sweeps=None, conc_cell_d=0.0, fluid_grid_d=0.0, stop_step_theta=0.0,
-                 stop_step_t_plus=50.0, **options):
+                 stop_step_t_plus=50.0, age_theta=0.0, age_t_plus=100.0, **options):
     """Coupling parameters of the flow over ``bed``; the ramp starts now.
 
     ``profile_kind="brinkman"`` replaces Eq. 9 by the bed's own Brinkman profile, ``"coupled"``
     by the flow coupled both ways, driven by rho u*^2 at the lid (P+ unused by both); with
     ``stop_step_theta`` > 0 that stress is lowered by so much Shields number every ``stop_step_t_plus``
-    after the ramp and one step (a cessation run; the units and the contacts stay those of the case's u*).
+    after the ramp and one step (a cessation run; the units and the contacts stay those of the case's u*);
+    with ``age_theta`` > 0 it is first the stress of that theta, through the ramp and ``age_t_plus`` of its
+    own wall units (a bed-age run).
     ``conc_cell_d`` > 0: the drag sees the solid fraction of cells that many d tall
     (concentration_cells); ``fluid_grid_d`` > 0: Eq. 9 interpolated from a grid (grid_table)."""
     if profile_kind not in profile.KINDS:
@@ -128,6 +143,8 @@ def hydro_params(case, bed, surface, p_plus, profile_kind="exponential", permeab
         options.update(fluid_grid=fluid_grid(case, bed, fluid_dz_d), wall_stress=case.rho_fluid * case.u_star ** 2,
                        refresh_s=iter_period * O.dt, stress_step=stop_step_theta / case.shields,
                        stress_step_t_plus=stop_step_t_plus)
+        if age_theta:
+            options.update(age_fraction=age_theta / case.shields, age_t_plus=age_t_plus)
     if sweeps is not None and sweeps.amplitude_plus > 0:       # none at all otherwise: the same bits as before
         options["sweeps"] = dict(sweeps.record(), u_star=case.u_star, wall_unit=case.length)
     z0, dz, n = concentration_cells(case, bed, conc_cell_d)

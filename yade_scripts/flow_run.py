@@ -64,7 +64,7 @@ def description():
 def start(case, out, meta_path):
     """A new run from its bed: fix the bottom row, switch the flow on, record t+ = 0."""
     bed_dir = bed_folder(P.results_root, P.preset, P.case, P.seed, P.u_star, CONTACTS, P.d_mm)
-    bed = flow.load_bed(bed_dir, case, CONTACTS)
+    bed = flow.load_bed(bed_dir, case, CONTACTS, bool(P.remake_contacts))
     n_fixed = flow.fix_bottom_row(bed, case.d)
     surface = bed["surface_m"][P.surface]
     meta = dict(params=dict(CHECKED), description=description(), case=case.record(), preset=bedset(P.preset).record(),
@@ -80,6 +80,7 @@ def start(case, out, meta_path):
                          superficial=P.fluid_velocity == "superficial", conc_cell_d=P.conc_cell_d,
                          fluid_grid_d=P.fluid_grid_d, sampling=P.sampling, fluid_dz_d=P.fluid_dz_d,
                          stop_step_theta=P.stop_step_theta, stop_step_t_plus=P.stop_step_t_plus,
+                         age_theta=P.age_theta, age_t_plus=P.age_t_plus,
                          sweeps=sweeps.Sweeps(P.sweep_amplitude, P.sweep_interval, P.sweep_duration, P.sweep_spacing,
                                               P.sweep_inrush, seed=P.sweep_seed))
     meta.update(flow_start_s=hydro.flow_start, effective_p_plus=flow.effective_p_plus(case, hydro))

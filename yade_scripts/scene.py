@@ -127,20 +127,30 @@ def remake_contacts():
     order they lie in order: the contact loop alone costs up to 1.6 times less (bench/reload.py), a
     whole flow step on one thread the same, and a second thread pays (bench/flow_speed.py).
 
-    The collider and the contact functors make the contacts in one frozen step: only they run, no
-    sphere moves, the fluid is not refreshed, and periodic engines keep their schedule in moving
-    steps; the clock advances by O.dt. A contact the collider does not make again is one whose
-    spheres no longer overlap (a loaded scene erases it at its next step; or two fixed lid spheres
-    that touch exactly, with no force). Returns the (id1, id2) of such contacts.
-
     The Hertz law's contacts only: the linear law's geometry (ScGeom6D) keeps part of its history
-    (the initial orientations) where Python cannot set it."""
+    (the initial orientations) where Python cannot set it. Returns make_contacts' contacts not made."""
+    saved = contact_states()
+    O.interactions.clear()
+    return make_contacts(saved)
+
+
+def contact_states():
+    """{(id1, id2): (geometry, physics)} of every real contact, each the dict of its settable attributes."""
     real = [i for i in O.interactions if i.isReal]
     if any(type(i.geom).__name__ != "ScGeom" for i in real):
         raise ValueError("remake_contacts: only the Hertz law's contacts (ScGeom) can be remade with their state")
-    saved = {(i.id1, i.id2): (i.geom.dict(), i.phys.dict()) for i in real}
-    del real
-    O.interactions.clear()
+    return {(i.id1, i.id2): tuple({k: v for k, v in obj.dict().items() if k in _settable(obj)}
+                                  for obj in (i.geom, i.phys)) for i in real}
+
+
+def make_contacts(saved):
+    """Make the contacts of a scene without any, in the collider's sweep order, and give those in ``saved``
+    (contact_states) their state. The collider and the contact functors make them in one frozen step: only
+    they run, no sphere moves, the fluid is not refreshed, and periodic engines keep their schedule in moving
+    steps; the clock advances by O.dt. A saved contact the collider does not make is one whose spheres no
+    longer overlap (a loaded scene erases it at its next step; or two fixed lid spheres that touch exactly,
+    with no force). Returns the sorted (id1, id2) of such contacts."""
+    saved = dict(saved)
     dead = [e.dead for e in O.engines]
     for e in O.engines:
         e.dead = type(e).__name__ not in FROZEN_STEP
@@ -154,19 +164,19 @@ def remake_contacts():
         state = saved.pop((i.id1, i.id2), None)
         if state is not None:
             for obj, values in zip((i.geom, i.phys), state):
-                for name in _settable(obj, values):
-                    setattr(obj, name, values[name])
+                for name, value in values.items():
+                    setattr(obj, name, value)
     return sorted(saved)
 
 
 _SETTABLE = {}
 
 
-def _settable(obj, values):
+def _settable(obj):
     """The attributes of ``obj``'s class that Python can set."""
     cls = type(obj)
     if cls not in _SETTABLE:
-        _SETTABLE[cls] = tuple(k for k in values if getattr(cls, k).fset is not None)
+        _SETTABLE[cls] = tuple(k for k in obj.dict() if getattr(cls, k).fset is not None)
     return _SETTABLE[cls]
 
 
