@@ -6,7 +6,7 @@ import statistics
 
 from store import paths, results, stored
 from store.declare import Study
-from studies import cessation, decided, ensemble, flux, onset, quick, readings, sensitivity, shields, table1
+from studies import bed_age, cessation, decided, ensemble, flux, onset, quick, readings, sensitivity, shields, table1
 
 PAPER_SPHERES = 136_000       # the paper's domain for Case 5 (studies/paper.py's largest bed set)
 PAPER_STEPS = 100.0 / 2e-4    # a paper run: 100 t+ at the collision step
@@ -108,7 +108,8 @@ RUN_GROUPS = (("quick, ensemble, readings", quick.RUNS + ensemble.RUNS + reading
               ("table1, readings across the cases (study beds)", table1.RUNS + readings.ACROSS),
               ("readings on the deep bed (depth32)", readings.DEEP),
               ("sensitivity (quick beds and two larger)", sensitivity.RUNS),
-              ("decided: runs held to 300 t+ from t+ = 0", decided.RUNS), ("flux (onset beds, 320 t+)", flux.RUNS))
+              ("decided: runs held to 300 t+ from t+ = 0", decided.RUNS), ("flux (onset beds, 320 t+)", flux.RUNS),
+              ("bed age (flux beds, aged first)", bed_age.RUNS))
 
 
 def runs_cost(root):
@@ -140,6 +141,33 @@ def builds(root):
     return "\n".join(lines)
 
 
+LARGEST_BODIES = 33_202       # the 80 x 48 d bed (reference/cell80, its record)
+
+
+def compact(root):
+    """The committed beds' scenes against their compact state (bench/compact_size.py), by bed set."""
+    m = measured(root, "compact_size")
+    if m is None:
+        return "Not measured yet: /usr/bin/python3 -m bench.compact_size."
+    lines = [f"On {cpu_of(m['machine'])} (commit {m.get('git_commit', '?')[:10]}), medians by bed set:", "",
+             "| bed set | beds | bodies | contacts | scene | compact | bytes a body, compact | load | rebuild |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    sets = {}
+    for b in m["beds"]:
+        sets.setdefault(b["bed"].split(os.sep)[0], []).append(b)
+    med = lambda beds, k: statistics.median(b[k] for b in beds)   # noqa: E731
+    for name, beds in sorted(sets.items()):
+        lines.append(f"| {name} | {len(beds)} | {med(beds, 'bodies'):.0f} | {med(beds, 'contacts'):.0f} | "
+                     f"{med(beds, 'scene_bytes') / 1e3:.0f} KB | {med(beds, 'compact_bytes') / 1e3:.0f} KB | "
+                     f"{statistics.median(b['compact_bytes'] / b['bodies'] for b in beds):.0f} | "
+                     f"{med(beds, 'load_s'):.2f} s | {med(beds, 'rebuild_s'):.2f} s |")
+    scenes, compacts = (sum(b[k] for b in m["beds"]) for k in ("scene_bytes", "compact_bytes"))
+    per_body = compacts / sum(b["bodies"] for b in m["beds"])
+    return "\n".join(lines + ["", f"All {len(m['beds'])} committed scenes: {scenes / 1e6:.1f} MB, {compacts / 1e6:.1f} MB "
+                              f"compact. At {per_body:.0f} bytes a body the 80 x 48 d bed ({LARGEST_BODIES} bodies) would "
+                              f"take about {per_body * LARGEST_BODIES / 1e6:.1f} MB (scaled, not measured)."])
+
+
 REBUILDS = "rebuilds"          # reference/bench/rebuilds/<bed set>/<bed>/bed.json: a committed bed built again elsewhere
 NOT_COMPARED = ("machine", "git_commit", "wall_time_s")
 
@@ -163,7 +191,7 @@ def rebuilds(root):
 
 def report(root, out):
     return {"arithmetic": arithmetic(root), "flow_speed": flow_speed(root), "runs": runs_cost(root), "builds": builds(root),
-            "rebuilds": rebuilds(root)}
+            "rebuilds": rebuilds(root), "compact": compact(root)}
 
 
 STUDY = Study("benchmarks", "what the package costs, by CPU and date", report=report, doc=paths.DOCS + "/benchmarks.md")

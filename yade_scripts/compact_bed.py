@@ -2,11 +2,12 @@
 
 The arrays hold every sphere's state (position, orientation, velocities, mass, inertia, fixed degrees of
 freedom, radius, mask), every real contact's ends and the attributes of its geometry and physics that
-Python can set and that carry its history (RECOMPUTED lists the outputs left out), the periodic cell, the
-step, the clock, the scene's tags and its material. Rebuilt, the spheres are appended in id order and the contacts made in
-the collider's sweep order with their state (scene.make_contacts): the scene a loaded bed becomes once
-its contacts are remade (scene.remake_contacts), so a flow run that remakes its contacts
-(remake_contacts 1) goes on from either bit for bit. The Hertz law's contacts only (scene.remake_contacts).
+Python can set and that a later force reads (RECOMPUTED lists what is left out), the periodic cell, the
+step, the clock, the scene's tags and its material. Rebuilt, the spheres are appended in id order and the
+contacts made in the collider's sweep order with their state (scene.make_contacts): the scene a loaded bed
+becomes once its contacts are remade (scene.remake_contacts), in everything a force reads, so a flow run
+that remakes its contacts (remake_contacts 1) goes on from either bit for bit. The Hertz law's contacts
+only (scene.remake_contacts).
 
 The collider's bounds decide which touching pairs (two fixed lid spheres in contact, with no force) a remake
 makes, so the spheres' bounds are stored too (their last update's step, position and sweep length; their
@@ -29,10 +30,14 @@ from yade import O, utils, FrictMat, Vector3
 
 STATE_FIELDS = ("pos", "ori", "vel", "angVel", "angMom", "mass", "inertia", "refPos")   # b.state's, float64 each
 DOF_NAMES = "xyzXYZ"
-# A contact's outputs, computed from scratch at each step before anything reads them (Ig2: the contact point;
-# the Hertz law: the stiffnesses from the overlap, the normal force, the viscous parts): not stored. A rebuilt
-# contact holds the frozen step's values of them until its first step (tests/test_compact_bed.py: the same run).
-RECOMPUTED = {"geom": ("contactPoint",), "phys": ("kn", "ks", "normalForce", "normalViscous", "shearViscous")}
+# Left out of a contact's stored state: the outputs each step computes afresh before any force reads them (Ig2:
+# the contact point; the Hertz law: the stiffnesses from the overlap, the normal force, the viscous parts, the
+# shear force from its elastic part, the slip bound and flag), and the totals no force reads (the energy
+# tracker's shear displacements, the adhesion law's first gap). A rebuilt contact holds the frozen step's values
+# of them: the same motion to the bit (tests/test_compact_bed.py), the file 57 % smaller.
+RECOMPUTED = {"geom": ("contactPoint",),
+              "phys": ("kn", "ks", "normalForce", "normalViscous", "shearViscous", "shearForce", "Fs", "isSliding",
+                       "usElastic", "usTotal", "initD")}
 
 
 def _columns(value):
