@@ -11,7 +11,7 @@ remake its contacts with their state (scene.remake_contacts) and step as many. E
 ``--warmup`` steps untimed: the first steps after a load or a remake cost several times more (the
 collider's first sweeps), which the timed steps must not average in; that transient is recorded apart
 (ms a step over the warm-up). Only the steps are timed. Reported per bed: the median ms a step of each way and thread count, remade over loaded, and two
-threads over one. Writes results/bench/flow_speed.json.
+threads over one. Writes results/bench/flow_speed.json (--out).
 """
 import argparse
 import json
@@ -82,6 +82,8 @@ def main(argv):
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--steps", type=int, default=500)
     p.add_argument("--warmup", type=int, default=100)
+    p.add_argument("--out", default=os.path.join(paths.REPO, "results", "bench", "flow_speed.json"),
+                   help="where to write (the reference keeps one file a CPU: reference/bench/flow_speed*.json)")
     a = p.parse_args(argv)
     out = dict(steps=a.steps, rounds=a.rounds, beds=[bed_speed(b, a.rounds, a.steps, a.warmup) for b in a.beds],
                git_commit=results.git_commit())
@@ -91,7 +93,7 @@ def main(argv):
               f"(1 / 2 threads), remade {m[1]['remade']:.2f} / {m[2]['remade']:.2f}; remade over loaded "
               f"{b['remade_over_loaded'][1]:.2f} (1 thread), second thread x{b['two_threads_gain']['remade']:.2f} "
               f"(remade), x{b['two_threads_gain']['loaded']:.2f} (loaded)", flush=True)
-    results.write_json(os.path.join(paths.REPO, "results", "bench", "flow_speed.json"), out)
+    results.write_json(a.out, out)
     return 0
 
 

@@ -47,10 +47,15 @@ def arithmetic(root):
 
 
 def flow_speed(root):
-    m = measured(root, "flow_speed")
-    if m is None:
+    """Every flow-speed measurement (reference/bench/flow_speed*.json, one a CPU), each with its lines."""
+    found = [results.read_json(p) for p in sorted(glob.glob(os.path.join(root, "bench", "flow_speed*.json")))]
+    if not found:
         return "Not measured yet: /usr/bin/python3 -m bench.flow_speed BED ..."
-    return "\n".join(speed_table(m) + ["", *warm_up(m), speed_targets(m), "", paper_run(m)])
+    out = []
+    for m in found:
+        cpu = m["beds"][0]["machine"]["cpu"]
+        out += [f"On {cpu}:", "", *speed_table(m), "", *warm_up(m), speed_targets(m), "", paper_run(m), ""]
+    return "\n".join(out[:-1])
 
 
 def speed_table(m):
