@@ -94,12 +94,17 @@ def test_reference_runs_are_complete_clean_and_compact():
         folder = os.path.dirname(meta_path)
         assert archive.clean(results.read_json(meta_path)), folder
         assert sorted(os.listdir(folder)) == sorted(map(archive.stored, archive.RUN_FILES)), folder
-    sizes = [os.path.getsize(p) for p in glob.glob(os.path.join(paths.REFERENCE, "**", "*"), recursive=True)
-             if os.path.isfile(p) and not p.endswith((".png", ".pdf"))]     # figures are regenerated, never committed
+    files = [p for p in glob.glob(os.path.join(paths.REFERENCE, "**", "*"), recursive=True)
+             if os.path.isfile(p) and not p.endswith((".png", ".pdf"))]      # figures are regenerated, never committed
+    sizes = [os.path.getsize(p) for p in files]
     # a guard against scenes, checkpoints or uncompressed series, with room for every declared run complete
     # (about 80 MB as runs and the study's 0.85 MB bed scenes are stored on 2026-12-23: 50 MB then, with the flux
-    # study's 72 runs to come at 0.28 MB each and the decided study's 43 at about 0.18 MB; the paper's domain apart)
-    assert max(sizes) < 5e6 and sum(sizes) < 85e6
+    # study's 72 runs to come at 0.28 MB each and the decided study's 43 at about 0.18 MB), and for the compact
+    # state of the large beds (the 80 x 48 d bed's about 7.6 MB, below archive.COMPACT_LIMIT)
+    assert max(s for p, s in zip(files, sizes) if os.path.basename(p) != paths.BED_COMPACT) < 5e6
+    assert max([s for p, s in zip(files, sizes) if os.path.basename(p) == paths.BED_COMPACT], default=0) < \
+        archive.COMPACT_LIMIT
+    assert sum(sizes) < 95e6
 
 
 def test_a_bed_scene_is_kept_only_below_the_size_limit_not_for_a_derived_bed_nor_where_the_preset_says(tmp_path):
@@ -140,3 +145,7 @@ def test_a_committed_bed_stays_a_scene_only_where_a_committed_run_keeps_its_load
               for p in glob.glob(os.path.join(paths.REFERENCE, "*", "beds", "*", paths.BED_SCENE))]
     movable = [s for s in scenes if s in uses and all(uses[s])]
     assert not movable, f"beds whose every committed run remakes its contacts, kept as scenes: {movable}"
+    compact = [os.sep.join(p.split(os.sep)[-4:-1])
+               for p in glob.glob(os.path.join(paths.REFERENCE, "*", "beds", "*", paths.BED_COMPACT))]
+    unreproduced = [c for c in compact if c not in scenes and not all(uses.get(c, [True]))]
+    assert not unreproduced, f"compact beds with committed runs that keep their loaded contacts: {unreproduced}"
