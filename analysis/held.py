@@ -72,16 +72,29 @@ def old_flags(t, v):
 
 
 def late_windows(runs):
-    """(t, v) of the held runs' LATE_WINDOWS."""
-    out = []
+    """{"run, a-b t+": (t, v)} of the held runs' LATE_WINDOWS."""
+    out = {}
     for r in runs:
         t, v = r.series["t_plus"], r.series["vt_plus"]
         half = 0.5 * float(np.median(np.diff(t)))   # t+ lands on the sampling grid only to round-off
         for a, b in LATE_WINDOWS:
             inside = (t >= a - half) & (t < b + half)
             if t[-1] >= b - half:
-                out.append((t[inside], v[inside]))
+                out[f"{r.name}, {a:g}-{b:g} t+"] = (t[inside], v[inside])
     return out
+
+
+def flagged(sets):
+    """The line naming each window the test flags, with its slope over its length (of its mean) and z: a slope
+    many times the batches' noise may be the run's own slow relaxation, not a false alarm."""
+    found = []
+    for windows in sets.values():
+        for name, (t, v) in windows.items():
+            line = decide.trend(t, v)
+            if line.batches >= decide.MIN_BATCHES and line.p_value < decide.ALPHA:
+                found.append(f"{name} ({100 * line.slope * line.span / line.mean:+.2g} % over the window, "
+                             f"z = {line.z:.1f})")
+    return "Windows the test flags: " + ("; ".join(found) if found else "none") + "."
 
 
 def calibration_rows(sets):
@@ -89,13 +102,14 @@ def calibration_rows(sets):
     its z-scores' spread, and the 10 % rule's flags on the same windows."""
     lines = ["| windows without a trend | windows | tested (4 batches or more) | test flags at 5 % | rate (95 %) |"
              " z spread (1 if calibrated) | 10 % rule flags |", "|---|---|---|---|---|---|---|"]
-    for label, series in sets.items():
-        tested, flagged, spread = decide.false_alarms(series)
-        lo, hi = decide.binomial_interval(flagged, tested) if tested else (np.nan, np.nan)
-        rate = f"{flagged / tested:.2f} ({lo:.2f}-{hi:.2f})" if tested else "-"
+    for label, windows in sets.items():
+        series = list(windows.values())
+        tested, flags, spread = decide.false_alarms(series)
+        lo, hi = decide.binomial_interval(flags, tested) if tested else (np.nan, np.nan)
+        rate = f"{flags / tested:.2f} ({lo:.2f}-{hi:.2f})" if tested else "-"
         old = sum(old_flags(t, v) for t, v in series)
         spread_text = f"{spread:.2f}" if np.isfinite(spread) else "-"
-        lines.append(f"| {label} | {len(series)} | {tested} | {flagged} | {rate} | {spread_text} | {old} of {len(series)} |")
+        lines.append(f"| {label} | {len(series)} | {tested} | {flags} | {rate} | {spread_text} | {old} of {len(series)} |")
     return "\n".join(lines)
 
 
@@ -111,11 +125,11 @@ def power_rows(series):
 def calibration(short_far, held_far):
     """The calibration block: false alarms on the 60 t+ runs far from the threshold (their decision windows) and
     on the held ones' late windows; power on drifts added to the windows that can be tested."""
-    sets = {"60 t+ runs on the study beds, P+ >= 7, last third": [decide.windows_of(r) for r in short_far],
+    sets = {"60 t+ runs on the study beds, P+ >= 7, last third": {r.name: decide.windows_of(r) for r in short_far},
             "held quick runs, P+ >= 7, 100-200 and 200-300 t+": late_windows(held_far)}
-    testable = [w for ws in sets.values() for w in ws if decide.trend(*w).batches >= decide.MIN_BATCHES]
-    return "\n\n".join([calibration_rows(sets), f"Power, on the {len(testable)} testable windows above with a linear "
-                        "drift added to their own samples:", power_rows(testable)])
+    testable = [w for ws in sets.values() for w in ws.values() if decide.trend(*w).batches >= decide.MIN_BATCHES]
+    return "\n\n".join([calibration_rows(sets), flagged(sets), f"Power, on the {len(testable)} testable windows "
+                        "above with a linear drift added to their own samples:", power_rows(testable)])
 
 
 @styled

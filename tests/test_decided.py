@@ -79,5 +79,15 @@ def test_a_held_run_ending_a_round_off_short_of_its_cap_gives_both_late_windows(
     run = stored.load_run(path)[0]
     run.series["t_plus"] = run.series["t_plus"] * (1.0 - 1e-11)     # as a run's t+ sums its steps
     windows = held.late_windows([run])
-    assert len(windows) == len(held.LATE_WINDOWS)
-    assert all(abs(t[0] - a) < 0.5 and abs(t[-1] - b) < 0.5 for (t, _), (a, b) in zip(windows, held.LATE_WINDOWS))
+    assert list(windows) == ["held, 100-200 t+", "held, 200-300 t+"]
+    assert all(abs(t[0] - a) < 0.5 and abs(t[-1] - b) < 0.5 for (t, _), (a, b) in zip(windows.values(), held.LATE_WINDOWS))
+
+
+def test_a_window_the_test_flags_is_named_with_its_slope():
+    rng = np.random.default_rng(3)
+    t = np.arange(100.0, 200.0 + 1e-9, 0.1)
+    noise = 0.001 * rng.normal(size=t.size)
+    sets = {"set": {"flat": (t, 1.0 + noise), "falling": (t, 1.0 - 0.01 * (t - 100.0) / 100.0 + noise)}}
+    line = held.flagged(sets)
+    assert line.startswith("Windows the test flags: falling (-1 % over the window") and "flat" not in line
+    assert held.flagged({"set": {"flat": (t, 1.0 + noise)}}) == "Windows the test flags: none."
