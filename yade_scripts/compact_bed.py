@@ -72,6 +72,9 @@ def arrays():
         raise ValueError("compact bed: only a scene of unclumped spheres with ids 0..n-1 is stored")
     if len(O.materials) != 1 or type(O.materials[0]).__name__ != "FrictMat":
         raise ValueError("compact bed: only a scene of one FrictMat material (the Hertz law's) is stored")
+    hsize = np.array([[O.cell.hSize[r][c] for c in range(3)] for r in range(3)])
+    if O.periodic and np.count_nonzero(hsize - np.diag(np.diag(hsize))):
+        raise ValueError("compact bed: only a box-shaped periodic cell (scene.periodic_cell) is stored")
     out = {f"body.{k}": np.array([_columns(getattr(b.state, k)) for b in bodies], dtype=float) for k in STATE_FIELDS}
     out.update({"body.radius": np.array([b.shape.radius for b in bodies], dtype=float),
                 "body.mask": np.array([b.mask for b in bodies], dtype=np.int64),
@@ -91,7 +94,7 @@ def arrays():
         for name, column in _table([states[tuple(e)][k] for e in ends]).items():
             if name not in RECOMPUTED[part]:
                 out[f"contact.{part}.{name}"] = column
-    out.update({"scene.hsize": np.array([[O.cell.hSize[r][c] for c in range(3)] for r in range(3)]),
+    out.update({"scene.hsize": hsize,
                 "scene.periodic": np.array(O.periodic), "scene.dt": np.array(O.dt),
                 "scene.time": np.array(O.time), "scene.iter": np.array(O.iter, dtype=np.int64),
                 "scene.tags": np.array(json.dumps({k: O.tags[k] for k in O.tags.keys()})),
