@@ -153,7 +153,11 @@ def threshold_row(d_mm, sized):
     """A size's row of the threshold table: theta_c and b with their intervals, against the experiments, and
     theta_c with b fixed at Lobkovsky et al.'s."""
     law, fixed = threshold(sized), threshold(sized, reference.LOBKOVSKY_FLUX_EXPONENT[0])
-    with_b = f"{fixed.theta_c:.3f} ({interval_text(fixed)})" if fixed else f"fewer than {MIN_THETAS_FIXED} thetas"
+    with_b = f"fewer than {MIN_THETAS_FIXED} thetas"
+    if fixed:
+        judged = f"; {fixed.points} fluxes, {fixed.beds} beds: {shields.laminar_text(*fixed.interval)}" \
+            if fixed.beds > 1 else ""
+        with_b = f"{fixed.theta_c:.3f} ({interval_text(fixed)}{judged})"
     if law is None:
         return (f"| {d_mm:g} | fewer than {MIN_THETAS} thetas with a steady flux | - | {with_b} | "
                 f"{sum(map(fitted, sized))} | - | - |")
@@ -164,6 +168,22 @@ def threshold_row(d_mm, sized):
     return (f"| {d_mm:g} | {law.theta_c:.3f} ({interval_text(law)}) | {law.b:.2f} ({law.b_interval[0]:.2f}-"
             f"{law.b_interval[1]:.2f}) | {with_b} | {law.points}, {law.beds} | {shields.laminar_text(lo, hi)} | "
             f"{reference.laminar_verdict(lo, hi, reference.REGIME_NOT_STATED)[0][1]} |")
+
+
+def summary(found):
+    """A sentence a size: theta_c b free and with b fixed, each with its interval over beds and where it lies
+    against the laminar experiments once two beds enter it."""
+    b = reference.LOBKOVSKY_FLUX_EXPONENT[0]
+
+    def said(law, label):
+        if law is None:
+            return f"{label}, not fitted yet"
+        if law.beds < 2:
+            return f"{label}, {law.theta_c:.3f} from one bed, not judged"
+        return (f"{label}, {law.theta_c:.3f} ({interval_text(law)} over {law.beds} beds; "
+                f"{shields.laminar_text(*law.interval)})")
+    return " ".join(f"d = {d_mm:g} mm: theta_c {said(threshold(sized), 'b free')}; "
+                    f"{said(threshold(sized, b), f'b = {b:g}')}." for d_mm, sized in by_size(found).items())
 
 
 def markdown(found, missing):

@@ -376,6 +376,14 @@ def abstract(root):
         f"{reference.LAMINAR_THRESHOLDS[0][4]:g} (section 6)."])
 
 
+def flux_threshold(root):
+    found = flux.rows(studies.flux.RUNS, root)[0]
+    if not found:
+        return "No flux run committed yet."
+    return (flux.summary(found) + " Lobkovsky et al.'s offset of the bed height by half a grain changes nothing "
+            "here: the coupled flow sets its stress at the lid, the same at every height (docs/studies/flux.md).")
+
+
 def figures_shown(root):
     """The figures docs/findings.md and the README show: Fig. 4 of table1 with each run's state, the verdicts
     matrix, and the Shields diagram."""
@@ -388,7 +396,8 @@ def figures_shown(root):
 def report(root, out):
     return {name: make(root) for name, make in (("abstract", abstract), ("headline", headline), ("verdicts", verdicts),
                                                 ("fig4", fig4), ("budget", budget), ("steadiness", steadiness),
-                                                ("stop_heights", stop_heights), ("thresholds", threshold_table))}
+                                                ("stop_heights", stop_heights), ("thresholds", threshold_table),
+                                                ("flux_threshold", flux_threshold))}
 
 
 STUDY = Study("findings", "the paper's claims against the package's, every number from the committed runs",

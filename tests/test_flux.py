@@ -62,3 +62,19 @@ def test_a_bed_with_fewer_thetas_than_a_fit_needs_enters_neither_the_fit_nor_the
     one = flux_rows(0.06, 2.0, 1.75, (0.16,), (2,), 0.05, rng)
     assert flux.threshold(full + one) == flux.threshold(full) and flux.threshold(full + one).beds == 1
     assert flux.threshold(full + one, b=1.75).beds == 1 and flux.for_diagram(full + one) == []
+
+
+def test_the_threshold_with_b_fixed_is_judged_against_the_laminar_experiments_once_two_beds_enter_it():
+    rng = np.random.default_rng(12)
+    two = flux_rows(0.06, 2.0, 1.75, (0.08, 0.12, 0.16), (1, 2), 0.05, rng)
+    row = flux.threshold_row(0.2, two)
+    assert "2 beds: Ouriemi: below" in row and "fewer than four" not in row
+    assert "beds:" not in flux.threshold_row(0.2, [r for r in two if r["seed"] == 1])
+
+
+def test_the_summary_judges_a_threshold_against_the_laminar_experiments_only_over_two_beds():
+    rng = np.random.default_rng(13)
+    two = flux_rows(0.06, 2.0, 1.75, (0.08, 0.1, 0.12, 0.14, 0.16), (1, 2), 0.05, rng)
+    assert flux.summary(two).count("over 2 beds; Ouriemi: below") == 2
+    one = flux.summary([r for r in two if r["seed"] == 1])
+    assert one.count("from one bed, not judged") == 2 and "Ouriemi" not in one
