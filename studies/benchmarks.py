@@ -168,9 +168,13 @@ def compact(root):
                      f"{med(beds, 'load_s'):.2f} s | {med(beds, 'rebuild_s'):.2f} s |")
     scenes, compacts = (sum(b[k] for b in m["beds"]) for k in ("scene_bytes", "compact_bytes"))
     per_body = compacts / sum(b["bodies"] for b in m["beds"])
+    stored_compact = sorted(glob.glob(os.path.join(root, "*", "beds", "*", paths.BED_COMPACT)))
+    kept = "; ".join(f"{os.path.relpath(os.path.dirname(p), root)} ({os.path.getsize(p) / 1e6:.1f} MB)" for p in stored_compact)
     return "\n".join(lines + ["", f"All {len(m['beds'])} committed scenes: {scenes / 1e6:.1f} MB, {compacts / 1e6:.1f} MB "
                               f"compact. At {per_body:.0f} bytes a body the 80 x 48 d bed ({LARGEST_BODIES} bodies) would "
-                              f"take about {per_body * LARGEST_BODIES / 1e6:.1f} MB (scaled, not measured)."])
+                              f"take about {per_body * LARGEST_BODIES / 1e6:.1f} MB (scaled, not measured).", "",
+                              "Beds committed compact, their scenes too large to commit and every committed run on them "
+                              f"remaking its contacts: {kept or 'none yet'}."])
 
 
 REBUILDS = "rebuilds"          # reference/bench/rebuilds/<bed set>/<bed>/bed.json: a committed bed built again elsewhere
