@@ -76,10 +76,9 @@ def late_windows(runs):
     out = {}
     for r in runs:
         t, v = r.series["t_plus"], r.series["vt_plus"]
-        half = 0.5 * float(np.median(np.diff(t)))   # t+ lands on the sampling grid only to round-off
         for a, b in LATE_WINDOWS:
-            inside = (t >= a - half) & (t < b + half)
-            if t[-1] >= b - half:
+            inside, reached = steady.on_grid(t, a, b)
+            if reached:
                 out[f"{r.name}, {a:g}-{b:g} t+"] = (t[inside], v[inside])
     return out
 

@@ -77,6 +77,14 @@ WINDOWS = {"last third": lambda end, ramp: max(ramp, 2.0 * end / 3.0),
 DEFAULT_WINDOW = "last third"
 
 
+def on_grid(t, start, end):
+    """(which samples of ``t`` lie in [start, end], whether ``t`` reaches end), each end taken to the nearest
+    sample: a run's t+ lands on its sampling grid only to round-off."""
+    t = np.asarray(t, dtype=float)
+    half = 0.5 * float(np.median(np.diff(t))) if t.size > 1 else 0.0
+    return (t >= start - half) & (t < end + half), bool(t.size) and t[-1] >= end - half
+
+
 def window_start(t, ramp_t_plus, window=DEFAULT_WINDOW):
     """Where the averaging window named ``window`` (WINDOWS) starts on a run sampled at ``t``."""
     if window not in WINDOWS:

@@ -10,6 +10,8 @@ Pure functions of time series: no YADE.
 """
 import numpy as np
 
+from analysis import steady
+
 MOVED_GRAINS = 3
 
 
@@ -17,10 +19,8 @@ def grains_crossed(t_plus, n_crossed, start_t_plus, observe_t_plus):
     """How many grains crossed the plane (net) in the window [start, start + observe] of t+, its ends taken to
     the nearest sample (a run's t+ lands on its sampling grid only to round-off)."""
     t, n = np.asarray(t_plus, dtype=float), np.asarray(n_crossed, dtype=float)
-    half = 0.5 * float(np.median(np.diff(t))) if t.size > 1 else 0.0
-    end = start_t_plus + observe_t_plus
-    inside = (t >= start_t_plus - half) & (t < end + half)
-    if not inside.any() or t[-1] < end - half:
+    inside, reached = steady.on_grid(t, start_t_plus, start_t_plus + observe_t_plus)
+    if not inside.any() or not reached:
         raise ValueError(f"observe_t_plus: the series ends at t+ = {t[-1]:g}, before the observation window "
                          f"[{start_t_plus:g}, {start_t_plus + observe_t_plus:g}] does")
     return float(n[inside][-1] - n[inside][0])

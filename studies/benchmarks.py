@@ -146,7 +146,12 @@ def builds(root):
     return "\n".join(lines)
 
 
-LARGEST_BODIES = 33_202       # the 80 x 48 d bed (reference/cell80, its record)
+LARGEST_BED = os.path.join("cell80", "beds", "case5_seed1", "bed.json")    # the 80 x 48 d bed's record
+
+
+def bodies_of(record):
+    """A bed's bodies: its spheres, its floor's and its lid's (a lattice like the floor, scene.sphere_layer)."""
+    return record["n_spheres"] + 2 * record["floor_spheres"]
 
 
 def compact(root):
@@ -168,11 +173,12 @@ def compact(root):
                      f"{med(beds, 'load_s'):.2f} s | {med(beds, 'rebuild_s'):.2f} s |")
     scenes, compacts = (sum(b[k] for b in m["beds"]) for k in ("scene_bytes", "compact_bytes"))
     per_body = compacts / sum(b["bodies"] for b in m["beds"])
+    largest = bodies_of(results.read_json(os.path.join(root, LARGEST_BED)))
     stored_compact = sorted(glob.glob(os.path.join(root, "*", "beds", "*", paths.BED_COMPACT)))
     kept = "; ".join(f"{os.path.relpath(os.path.dirname(p), root)} ({os.path.getsize(p) / 1e6:.1f} MB)" for p in stored_compact)
     return "\n".join(lines + ["", f"All {len(m['beds'])} committed scenes: {scenes / 1e6:.1f} MB, {compacts / 1e6:.1f} MB "
-                              f"compact. At {per_body:.0f} bytes a body the 80 x 48 d bed ({LARGEST_BODIES} bodies) would "
-                              f"take about {per_body * LARGEST_BODIES / 1e6:.1f} MB (scaled, not measured).", "",
+                              f"compact. At {per_body:.0f} bytes a body the 80 x 48 d bed ({largest} bodies) would "
+                              f"take about {per_body * largest / 1e6:.1f} MB (scaled, not measured).", "",
                               "Beds committed compact, their scenes too large to commit and every committed run on them "
                               f"remaking its contacts: {kept or 'none yet'}."])
 

@@ -87,6 +87,12 @@ def robust_of(root):
     return robust_rows(root, judged_readings(root))
 
 
+@functools.lru_cache(maxsize=4)
+def flux_rows(root):
+    """The flux study's rows under ``root`` (the abstract, the threshold line and the Shields diagram read them)."""
+    return flux.rows(studies.flux.RUNS, root)[0]
+
+
 def table1_judge(root, cross):
     """judge(ordinate) of table1's runs (the study beds, six cases, 60 t+), its cross-case claim over the base
     reading's runs among ``cross``."""
@@ -357,7 +363,7 @@ def abstract(root):
     marks = [r.mark for _, robust in rows for r in robust]
     fragile = marks.count(robustness.FRAGILE_MARK)
     switch = [robust[claims.CLAIMS.index("trend switch in 1.4 < P+ < 3.6")].verdict for _, robust in rows]
-    flux_runs = len(flux.rows(studies.flux.RUNS, root)[0])
+    flux_runs = len(flux_rows(root))
     return " ".join([
         f"At P+ = {P36:g}, Gyr and Schmid's slip, the package's Case 5 top layer moves at v_t+ = {mean:.2g} "
         f"({low:.2g} to {high:.2g} over {len(values)} beds of the 12 x 8 d cell), {mean / reference.VT_AT_GYR_SCHMID:.1f} "
@@ -377,7 +383,7 @@ def abstract(root):
 
 
 def flux_threshold(root):
-    found = flux.rows(studies.flux.RUNS, root)[0]
+    found = flux_rows(root)
     if not found:
         return "No flux run committed yet."
     return (flux.summary(found) + " Lobkovsky et al.'s offset of the bed height by half a grain changes nothing "
@@ -390,7 +396,7 @@ def figures_shown(root):
     runs = sorted(loaded(root, studies.table1.RUNS), key=lambda r: (r.case, r.p_plus, r.meta["params"]["seed"]))
     return {"fig4_states": figures.fig4(runs), "verdicts": robustness.figure(robust_of(root)),
             "shields": shields.figure(shields.rows(studies.shields.RUNS, root)[0],
-                                      flux.for_diagram(flux.rows(studies.flux.RUNS, root)[0]))}
+                                      flux.for_diagram(flux_rows(root)))}
 
 
 def report(root, out):
