@@ -6,6 +6,9 @@ zero.
   analysis/decide.py (the last third of the run: 213-320 t+ of a 320 t+ run), its standard error from batch
   means of five autocorrelation times, and its state by the same test: steady, locked (decided zero: a bed at
   rest), locking, accelerating or undecided. Only steady fluxes above zero enter the fit.
+- A run the first cap leaves UNDECIDED (neither steady nor locked) is held to a second cap on its own bed
+  (studies/flux.py HELD_LONGER), and the held run's state stands, the first cap's beside it; one still
+  undecided there is reported so and enters no fit.
 - The fit: for each theta_c below the lowest theta fitted, ln q* = ln a + b ln(theta - theta_c) by least squares;
   theta_c minimises the residual (profile least squares, MIN_THETAS distinct thetas at least). Its interval: a
   bootstrap over the beds (seeds) and, within each drawn bed, its thetas, as analysis/claims.py's power law.
@@ -16,7 +19,7 @@ zero.
   surface is put. Their theta came from the flow rate and the fluid depth, which the offset changes.
 Every criterion here was fixed on 2026-12-23, before the runs of studies/flux.py existed.
 """
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -29,16 +32,30 @@ MIN_THETAS_FIXED = 3      # b fixed at Lobkovsky et al.'s: two parameters and on
 BOOTSTRAP = 1000
 SEED = 20080605           # the bootstrap's generator: the same interval at every regeneration
 GRID = 400                # theta_c's profile grid, from 0 to the lowest theta fitted
+UNDECIDED = ("locking", "accelerating", "undecided")   # the states a run is held longer for
+
+
+def _decision(run):
+    return decide.decide(run.series["t_plus"], run.series["q_star"], run.meta["params"]["ramp_t_plus"])
 
 
 def run_flux(run):
-    """One bed at one theta: {d_mm, theta, seed, decision} of its q_star series; None without the column."""
+    """One bed at one theta: {d_mm, theta, seed, decision, first, held_to} of its q_star series (``decision``
+    that of the run held longer, StoredRun.continued, where one is stored; ``first`` the run's own); None
+    without the column."""
     if "q_star" not in run.series:
         return None
     c, p = run.meta["case"], run.meta["params"]
-    d = decide.decide(run.series["t_plus"], run.series["q_star"], p["ramp_t_plus"])
+    first = _decision(run)
+    longer = run.continued
     return dict(name=run.name, d_mm=1e3 * c["d"], theta=round(c["shields_of_u_star"], 6), r_star=c["d_plus"],
-                seed=p["seed"], decision=d)
+                seed=p["seed"], first=first, decision=_decision(longer) if longer is not None else first,
+                held_to=float(longer.series["t_plus"][-1]) if longer is not None else None)
+
+
+def undecided_at_cap(found):
+    """The names of the rows whose run's own cap left its flux UNDECIDED: the runs to hold longer."""
+    return sorted(r["name"] for r in found if r["first"].state in UNDECIDED)
 
 
 def fitted(row):
@@ -116,11 +133,16 @@ def threshold(rows, b=None):
     return Threshold(best[0], band(0), best[1], best[2], band(2), len(points), len(beds))
 
 
-def rows(declared, root):
-    """(flux rows of the declared runs that have a q_star series, the names of the rest)."""
+def rows(declared, root, longer=None):
+    """(flux rows of the declared runs that have a q_star series, the names of the rest, the held runs not yet
+    stored among them). ``longer``: {a declared run's description: its run held longer (a Run)}."""
+    longer = longer or {}
     done, missing = stored.of_declared(declared, root)
+    held, missing_held = stored.of_declared(list(longer.values()), root)
+    held = {h.name: h for h in held}
+    done = [replace(r, continued=held.get(longer[r.name].description)) if r.name in longer else r for r in done]
     found = [f for f in map(run_flux, done) if f is not None]
-    missing += [f"{r.name} (no q_star column)" for r in done if "q_star" not in r.series]
+    missing += [f"{r.name} (no q_star column)" for r in done if "q_star" not in r.series] + missing_held
     return sorted(found, key=lambda r: (r["d_mm"], r["theta"], r["seed"])), missing
 
 
@@ -131,9 +153,14 @@ def by_size(found):
     return out
 
 
-def _cell(r):
-    d = r["decision"]
+def _flux_text(d):
     return f"{d.value:.2g} ({d.state})" if d.state != "locked" else "0 (locked)"
+
+
+def _cell(r):
+    if r["held_to"] is None:
+        return _flux_text(r["decision"])
+    return f"{_flux_text(r['first'])}, held to {r['held_to']:g} t+: {_flux_text(r['decision'])}"
 
 
 def flux_table(found):
@@ -232,6 +259,6 @@ def figure(found):
     return finish(fig, ax, "$\\theta$", "$q^*$ (open: at rest)", yscale="log", legend=5)
 
 
-def report(declared, root, out):
-    found, missing = rows(declared, root)
+def report(declared, longer, root, out):
+    found, missing = rows(declared, root, longer)
     return block("flux", found, missing, markdown, figure, out)

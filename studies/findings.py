@@ -90,7 +90,7 @@ def robust_of(root):
 @functools.lru_cache(maxsize=4)
 def flux_rows(root):
     """The flux study's rows under ``root`` (the abstract, the threshold line and the Shields diagram read them)."""
-    return flux.rows(studies.flux.RUNS, root)[0]
+    return flux.rows(studies.flux.RUNS, root, studies.flux.LONGER)[0]
 
 
 def table1_judge(root, cross):

@@ -78,3 +78,42 @@ def test_the_summary_judges_a_threshold_against_the_laminar_experiments_only_ove
     assert flux.summary(two).count("over 2 beds; Ouriemi: below") == 2
     one = flux.summary([r for r in two if r["seed"] == 1])
     assert one.count("from one bed, not judged") == 2 and "Ouriemi" not in one
+
+
+def test_the_runs_held_longer_are_exactly_the_committed_runs_their_first_cap_left_undecided():
+    import studies.flux
+    from store import paths
+    found, _ = flux.rows(studies.flux.RUNS, paths.REFERENCE)
+    assert flux.undecided_at_cap(found) == sorted(studies.flux.HELD_LONGER)
+
+
+def test_every_committed_run_held_longer_starts_as_its_first_caps_run_bit_for_bit_and_reaches_its_cap():
+    import studies.flux
+    from analysis import held
+    from store import paths, stored
+    for first, longer in studies.flux.LONGER.items():
+        cut = stored.load_run(paths.run_folder(paths.REFERENCE, longer.bedset, first))[0]
+        run = stored.load_run(paths.run_folder(paths.REFERENCE, longer.bedset, longer.description))[0]
+        if cut is not None and run is not None:
+            assert held.same_start(cut, run), longer.description
+            assert run.series["t_plus"][-1] >= longer.params["duration_t_plus"] - 0.05
+
+
+def test_a_run_held_longer_decides_the_flux_and_the_first_caps_state_is_kept_beside_it(tmp_path):
+    from store.declare import Run
+    from tests import synthetic
+    root, case = str(tmp_path), dict(d=2e-4, shields_of_u_star=0.14)
+    first = Run("flux_a", dict(preset="shields", seed=2, duration_t_plus=320.0, ramp_t_plus=20.0))
+    longer = Run("shields_flux_a_to620", dict(first.params, duration_t_plus=620.0))
+    synthetic.write_run(root, "shields", 5, 3.6, 0.5, noise=0.02, drift=0.6, duration=320.0, bed_seed=2,
+                        name="flux_a", flux_per_vt=0.1, case_meta=case)
+    found, missing = flux.rows([first], root, {"flux_a": longer})
+    assert found[0]["decision"].state == "accelerating" and flux.undecided_at_cap(found) == ["flux_a"]
+    assert missing == ["shields_flux_a_to620 (no results)"] and found[0]["held_to"] is None
+    synthetic.write_run(root, "shields", 5, 3.6, 0.5, noise=0.02, duration=620.0, bed_seed=2,
+                        name="shields_flux_a_to620", flux_per_vt=0.1, case_meta=case)
+    [row], missing = flux.rows([first], root, {"flux_a": longer})
+    assert missing == [] and row["first"].state == "accelerating" and row["held_to"] == 620.0
+    assert row["decision"].state == "steady" and abs(row["decision"].value - 0.05) < 0.002
+    assert flux.fitted(row)
+    assert "(accelerating), held to 620 t+: 0.05 (steady)" in flux.flux_table([row])[2]
