@@ -7,6 +7,7 @@ from dataclasses import replace
 import numpy as np
 
 from analysis import decide, figures, steady
+from engines import rest
 from analysis.style import block, styled, subplots
 from store import stored
 from store.paths import run_folder
@@ -132,6 +133,36 @@ def calibration(short_far, held_far):
 
 
 @styled
+def rest_stop(run, after_t_plus):
+    """The first checkpoint t+ >= ``after_t_plus`` at which the held run's bed is at rest (engines/rest.py
+    flow_at_rest), the rule flow_run.py applies with stop_at_rest_t_plus; None if it never is."""
+    t, v, fastest = (run.series[k] for k in ("t_plus", "vt_plus", "max_speed_plus"))
+    every = run.meta["params"].get("checkpoint_t_plus", 5.0)
+    for end in np.arange(np.ceil(after_t_plus / every) * every, t[-1] + 0.5 * every, every):
+        upto = t <= end + 1e-6
+        if rest.flow_at_rest(t[upto], v[upto], fastest[upto], after_t_plus):
+            return float(t[upto][-1])
+    return None
+
+
+def rest_stop_table(found, after_t_plus):
+    """Where the rest stop ends each held run, and its state there against its state at its own end: the same,
+    wherever the bed stays at rest."""
+    lines = [f"| run | at rest from, t+ (the rule, from t+ = {after_t_plus:g}) | state there | state at its end, t+ |",
+             "|---|---|---|---|"]
+    for _, held, _ in found:
+        end, at = float(held.series["t_plus"][-1]), rest_stop(held, after_t_plus)
+        there = "-"
+        if at is not None:
+            upto = held.series["t_plus"] <= at + 1e-6
+            there = decide.decide(held.series["t_plus"][upto], held.series["vt_plus"][upto],
+                                  held.meta["params"]["ramp_t_plus"]).state
+        ended = "at rest, stopped" if held.meta.get("stopped_at_rest") else "held"
+        lines.append(f"| {held.name} | {'never' if at is None else f'{at:g}'} | {there} | "
+                     f"{decision(held).state}, {end:g} ({ended}) |")
+    return "\n".join(lines)
+
+
 def figure(found):
     """v_t+ of each held run against t+, its first window's end marked."""
     fig, ax = subplots(figsize=(6.0, 3.6))
@@ -146,7 +177,7 @@ def figure(found):
     return fig
 
 
-def report(cut, held, far_short, root, out):
+def report(cut, held, far_short, root, out, rest_after_t_plus):
     """{block: markdown} of the decided study: the held runs beside their first windows, and the calibration."""
     every = pairs(cut, held, root)
     found = [(c, h, n) for c, h, n in every if c is not None and h is not None]
@@ -156,4 +187,5 @@ def report(cut, held, far_short, root, out):
         f"\n\nStill to run: {len(m)} of the {len(every)} held runs (yade_scripts/decided.table lists them)." if m else ""),
         figure, out)
     blocks["calibration"] = calibration(decide.far_from_threshold(far_short), far_held)
+    blocks["rest_stop"] = rest_stop_table(found, rest_after_t_plus)
     return blocks

@@ -20,7 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-INITIAL_T_PLUS = 1.0
+from engines.rest import INITIAL_T_PLUS, settling_residual  # noqa: F401  (the residual is the flow runner's too)
+
 WINDOW_FRACTION = 1.0 / 3.0
 BLOCKS = 4
 RESOLVED_SIGMA = 2.0
@@ -62,12 +63,6 @@ class Steady:
     @property
     def resolved(self):
         return self.value > RESOLVED_SIGMA * self.stderr and self.trend == "rising"
-
-
-def settling_residual(t, v):
-    """The mean |v| over t+ <= INITIAL_T_PLUS: what a settled bed still moves before the flow reaches it."""
-    t, v = np.asarray(t, dtype=float), np.asarray(v, dtype=float)
-    return float(np.mean(np.abs(v[t <= INITIAL_T_PLUS])))
 
 
 # the windows a careful reader could average over: (name, its rule for the window's start from the run's end)

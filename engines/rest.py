@@ -9,7 +9,11 @@ A bed is at rest when, over the last ``window`` checks (each ``check_t_plus`` ap
 - what the flow runs depend on is still: the bed surface (the highest sphere top, the
   paper's definition; docs/physics.md) moved less than ``surface_d`` diameters, and no
   slice concentration of the porosity profile changed by more than ``porosity``.
-A bed still compacting fails the last two even when its spheres are slow. Pure numpy.
+A bed still compacting fails the last two even when its spheres are slow.
+
+A flow run's bed is at rest again (``flow_at_rest``) when, over the last third of the run so far, every sample of
+its top layer's velocity and of its fastest grain's speed lies below the run's settling residual (the mean |v_t+|
+over t+ <= INITIAL_T_PLUS, what the settled bed still moved before the flow reached it). Pure numpy.
 """
 from dataclasses import asdict, dataclass
 
@@ -61,3 +65,24 @@ def at_rest(history, criterion=Criterion()):
         (porosity >= c.porosity, f"a slice concentration changed by {porosity:.2g} >= {c.porosity:g}"),
     ) if bad]
     return (not failing), "; ".join(failing)
+
+
+INITIAL_T_PLUS = 1.0            # the flow's ramp is below 1 % of full strength until then
+AT_REST_FRACTION = 1.0 / 3.0    # the last third: analysis/decide.py's window, which then holds only samples at rest
+
+
+def settling_residual(t, v):
+    """The mean |v| over t+ <= INITIAL_T_PLUS: what a settled bed still moves before the flow reaches it."""
+    t, v = np.asarray(t, dtype=float), np.asarray(v, dtype=float)
+    return float(np.mean(np.abs(v[t <= INITIAL_T_PLUS])))
+
+
+def flow_at_rest(t, vt, fastest, after_t_plus):
+    """Whether a flow run's bed is at rest again at its last sample t[-1] >= ``after_t_plus``: every |v_t+| and
+    every fastest grain's speed (u*) over the last AT_REST_FRACTION of the run below its settling residual."""
+    t, vt, fastest = (np.asarray(x, dtype=float) for x in (t, vt, fastest))
+    if t[-1] < after_t_plus:
+        return False
+    last = t >= (1.0 - AT_REST_FRACTION) * t[-1]
+    floor = settling_residual(t, vt)
+    return bool(np.all(np.abs(vt[last]) < floor) and np.all(fastest[last] < floor))

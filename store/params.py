@@ -104,6 +104,11 @@ SPEC = {
                              "0 or 1", _one_of((0, 1))),
     "convention": Param("u_star", "how Table 1 is read (engines/units.py)", ", ".join(units.CONVENTIONS), _one_of(units.CONVENTIONS)),
     "checkpoint_t_plus": Param(5.0, "checkpoint interval, t+", "0.1 <= checkpoint_t_plus <= 10000", _number(0.1, 1e4)),
+    "stop_at_rest_t_plus": Param(0.0, "from this t+ on, the run ends at the first checkpoint at which its bed is at rest "
+                                 "again (engines/rest.py flow_at_rest: the last third of the run below its settling "
+                                 "residual), short of its duration; 0: never", "0, or ramp_t_plus < stop_at_rest_t_plus "
+                                 "<= 10000, the flow held (no stop_step_theta, age_theta or sweep_amplitude)",
+                                 lambda v: v == 0 or _number(0, 1e4, True)(v)),
     "results_root": Param("results", "folder holding <preset>/beds and <preset>/runs", "a folder path", lambda v: isinstance(v, str) and v != ""),
 }
 
@@ -147,6 +152,8 @@ def check(row):
         check_steps(values)
     if values["age_theta"]:
         check_age(values)
+    if values["stop_at_rest_t_plus"]:
+        check_rest_stop(values)
     if values["remake_contacts"] and values["law"] != "hertz":
         raise ValueError(f"remake_contacts: 1 not allowed with law {values['law']!r} (allowed: 0; the linear law's "
                          f"contact history cannot be set from Python)")
@@ -162,6 +169,15 @@ def check_steps(values):
     if values["profile"] != "coupled":
         raise ValueError(f"stop_step_theta: {values['stop_step_theta']!r} not allowed with profile {values['profile']!r} "
                          f"(allowed: 0; the lid's stress is the coupled flow's)")
+
+
+def check_rest_stop(values):
+    """A run may end at rest once its flow is at full strength and held: not while it ramps, ages, steps or sweeps."""
+    changing = [k for k in ("stop_step_theta", "age_theta", "sweep_amplitude") if values[k]]
+    if values["stop_at_rest_t_plus"] <= values["ramp_t_plus"] or changing:
+        raise ValueError(f"stop_at_rest_t_plus: {values['stop_at_rest_t_plus']!r} not allowed "
+                         f"(allowed: 0, or above ramp_t_plus {values['ramp_t_plus']:g}"
+                         + (f"; not with {', '.join(changing)}" if changing else "") + ")")
 
 
 def check_age(values):

@@ -4,6 +4,7 @@ each run directly)."""
 import re
 
 import numpy as np
+import pytest
 
 from analysis import claims, held, steady
 from store import paths
@@ -19,7 +20,13 @@ def committed_pairs():
 def test_every_committed_held_run_starts_as_the_run_it_continues_bit_for_bit():
     pairs = committed_pairs()
     assert all(held.same_start(c, h) for c, h in pairs), [h.name for c, h in pairs if not held.same_start(c, h)]
-    assert all(h.series["t_plus"][-1] >= decided.CAP_T_PLUS - 0.05 for _, h in pairs)
+    assert all(h.series["t_plus"][-1] >= decided.CAP_T_PLUS - 0.05 or h.meta.get("stopped_at_rest") for _, h in pairs)
+
+
+def test_a_committed_held_run_ends_short_of_its_cap_only_where_its_bed_is_at_rest():
+    for _, h in committed_pairs():
+        if h.series["t_plus"][-1] < decided.CAP_T_PLUS - 0.05:
+            assert held.rest_stop(h, decided.REST_FROM_T_PLUS) == pytest.approx(h.series["t_plus"][-1]), h.name
 
 
 def test_same_start_holds_for_a_continuation_and_sees_one_sample_changed(tmp_path):
