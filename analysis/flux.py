@@ -14,6 +14,9 @@ zero.
   bootstrap over the beds (seeds) and, within each drawn bed, its thetas, as analysis/claims.py's power law.
   A bed enters the fit once it has steady fluxes at MIN_THETAS thetas of its own (MIN_THETAS_FIXED with b
   fixed), so that every draw can be fitted (a rule added on 2026-12-23, when the second bed had one theta).
+- Viscous similarity: a run at another's theta and R* (d, u* and nu scaled) is a bed drawn as the others are, so
+  its q* is judged against the 95 % prediction interval of a new bed's flux from the original beds' at that theta
+  (Student t with n - 1 degrees of freedom on their spread, the twin's own standard error added in quadrature).
 - The bed-height offset of Lobkovsky et al. (half a grain) changes nothing here: the coupled flow imposes its
   stress at the lid, the same at every height above the grains, so theta does not depend on where the bed's
   surface is put. Their theta came from the flow rate and the fluid depth, which the offset changes.
@@ -22,10 +25,11 @@ Every criterion here was fixed on 2026-12-23, before the runs of studies/flux.py
 from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy import stats
 
 from analysis import decide, reference, shields
 from analysis.style import block, finish, styled, subplots
-from store import stored
+from store import paths, stored
 
 MIN_THETAS = 4            # three parameters and one degree of freedom
 MIN_THETAS_FIXED = 3      # b fixed at Lobkovsky et al.'s: two parameters and one degree of freedom
@@ -259,6 +263,38 @@ def figure(found):
     return finish(fig, ax, "$\\theta$", "$q^*$ (open: at rest)", yscale="log", legend=5)
 
 
-def report(declared, longer, root, out):
+def similarity(twin, originals, level=0.95):
+    """(the twin's q*, the ``level`` prediction interval of a new bed's q* from the steady ``originals``, inside or
+    not); None with fewer than two steady originals or the twin not steady."""
+    q = np.array([r["decision"].value for r in originals if fitted(r)])
+    if q.size < 2 or not fitted(twin):
+        return None
+    value = twin["decision"].value
+    half = stats.t.ppf(0.5 + level / 2, q.size - 1) * np.sqrt(q.var(ddof=1) * (1 + 1 / q.size)
+                                                             + twin["decision"].stderr ** 2)
+    lo, hi = float(q.mean() - half), float(q.mean() + half)
+    return value, (lo, hi), bool(lo <= value <= hi)
+
+
+def similarity_text(twin_run, found):
+    """The similarity line of the flux page: the twin against the original beds at its theta and size."""
+    row = run_flux(twin_run) if twin_run is not None else None
+    if row is None:
+        return "Viscous similarity: its run (d, u* and nu scaled, theta and R* kept) is not committed yet."
+    same = [r for r in found if r["theta"] == row["theta"] and abs(r["r_star"] - row["r_star"]) < 1e-6 * row["r_star"]]
+    judged = similarity(row, same)
+    head = (f"Viscous similarity: at theta = {row['theta']:.3g}, R* = {row['r_star']:.3g}, grains of {row['d_mm']:g} mm "
+            f"(q* = {_flux_text(row['decision'])})")
+    if judged is None:
+        return head + f" against {len(same)} original beds: not judged (fewer than two steady fluxes to compare with)."
+    value, (lo, hi), inside = judged
+    return (head + f" against the {len(same)} original beds' 95 % prediction interval of a new bed, {lo:.3g}-{hi:.3g}: "
+            + ("the same flux." if inside else "a different flux."))
+
+
+def report(declared, longer, twin, root, out):
     found, missing = rows(declared, root, longer)
-    return block("flux", found, missing, markdown, figure, out)
+    twin_run = stored.load_run(paths.run_folder(root, twin.bedset, twin.description))[0]
+    blocks = block("flux", found, missing, markdown, figure, out)
+    blocks["similarity"] = similarity_text(twin_run, found)
+    return blocks

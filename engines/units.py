@@ -87,19 +87,21 @@ class Case:
                     paper_theta_crit=row.theta_crit, paper_u_star=row.u_star)
 
 
-def case(number, convention="u_star", u_star=None, d=None):
+def case(number, convention="u_star", u_star=None, d=None, nu=None):
     """The Case of Table 1 row ``number`` under the named convention; ``u_star`` (m/s), if
     given, replaces the row's friction velocity and keeps its grains (the Shields sweep); ``d`` (m),
-    if given, replaces the row's grain diameter and keeps its densities and fluid (another sand)."""
+    if given, replaces the row's grain diameter and keeps its densities and fluid (another sand); ``nu``
+    (m^2/s), if given, replaces the water's kinematic viscosity (another fluid)."""
     if number not in TABLE1:
         raise ValueError(f"case: {number!r} is not a case of Table 1 (allowed: 1-6)")
     if convention not in CONVENTIONS:
         raise ValueError(f"convention: {convention!r} not allowed (allowed: {', '.join(CONVENTIONS)})")
     row = TABLE1[number]
     d = row.d if d is None else d
+    nu = NU if nu is None else nu
     if u_star is None:
-        u_star = row.u_star if convention == "u_star" else row.d_plus * NU / d
-    return Case(number, convention, d, u_star)
+        u_star = row.u_star if convention == "u_star" else row.d_plus * nu / d
+    return Case(number, convention, d, u_star, nu)
 
 
 def u_star_for_shields(d, theta, rho_grain=RHO_GRAIN, rho_fluid=RHO_FLUID, gravity=GRAVITY):

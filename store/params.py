@@ -84,6 +84,9 @@ SPEC = {
     "sweep_spacing": Param(100.0, "spanwise streak spacing, wall units", "1 <= sweep_spacing <= 10^4", _number(1, 1e4)),
     "sweep_inrush": Param(0.4, "wall-normal over streamwise velocity of a sweep", "0 <= sweep_inrush <= 2", _number(0, 2)),
     "sweep_seed": Param(1, "seed of the sweep events", "whole number 0 to 10^9", _integer(0, 10 ** 9)),
+    "nu_mm2_s": Param(0.0, "the fluid's kinematic viscosity in place of the case's (water: 1), mm^2/s; with d_mm and "
+                      "u_star it sets a run at another run's theta and R* (0: the case's own)",
+                      "0, or 0.1 <= nu_mm2_s <= 1000", lambda v: v == 0 or _number(0.1, 1000)(v)),
     "d_mm": Param(0.0, "grain diameter in place of the case's, mm; the case keeps its densities and fluid (0: the case's "
                   "own)", "0, or 0.05 <= d_mm <= 1", lambda v: v == 0 or _number(0.05, 1)(v)),
     "u_star": Param(0.0, "friction velocity in place of the case's, m/s; the case keeps its grains (0: the case's own)",
@@ -121,12 +124,18 @@ def defaults():
 
 def run_case(values):
     """The engines.units.Case of a checked parameter set."""
-    return units.case(values["case"], values["convention"], values["u_star"] or None, diameter(values["d_mm"]))
+    return units.case(values["case"], values["convention"], values["u_star"] or None, diameter(values["d_mm"]),
+                      viscosity(values["nu_mm2_s"]))
 
 
 def diameter(d_mm):
     """The grain diameter (m) a d_mm column sets, None for the case's own (0)."""
     return d_mm / 1e3 if d_mm else None
+
+
+def viscosity(nu_mm2_s):
+    """The kinematic viscosity (m^2/s) a nu_mm2_s column sets, None for the case's own (0)."""
+    return nu_mm2_s / 1e6 if nu_mm2_s else None
 
 
 def max_iter_period(c, contacts=Contacts()):

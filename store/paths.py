@@ -22,12 +22,13 @@ def script_env(**extra):
     return dict(os.environ, PYTHONPATH=os.pathsep.join(path), **extra)
 
 
-def bed_folder(root, bedset, case, seed, u_star=0.0, contacts=None, d_mm=0.0):
+def bed_folder(root, bedset, case, seed, u_star=0.0, contacts=None, d_mm=0.0, nu_mm2_s=0.0):
     """Where the bed of (case, seed) of a bed set is kept; a friction velocity other than the case's
-    (m/s, the Shields sweep), contacts other than the default (an engines.contacts.Contacts) and a grain
-    diameter other than the case's (mm) have beds of their own."""
-    tag = (f"_d{d_mm:g}mm" if d_mm else "") + (f"_ustar{u_star:g}" if u_star else "") + \
-        (contacts.label() if contacts is not None else "")
+    (m/s, the Shields sweep), contacts other than the default (an engines.contacts.Contacts), a grain
+    diameter other than the case's (mm) and a fluid's viscosity other than water's (mm^2/s) have beds of their
+    own."""
+    tag = (f"_d{d_mm:g}mm" if d_mm else "") + (f"_nu{nu_mm2_s:g}" if nu_mm2_s else "") + \
+        (f"_ustar{u_star:g}" if u_star else "") + (contacts.label() if contacts is not None else "")
     return os.path.join(root, bedset, "beds", f"case{case}{tag}_seed{seed}")
 
 

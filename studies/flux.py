@@ -8,8 +8,15 @@ A run whose flux its cap leaves neither steady nor locked (analysis/flux.py UNDE
 HOLD_T_PLUS observed, made again from t+ = 0 on its own bed, so that over the first cap it is the committed run bit
 for bit (tests/test_flux.py); the held run's state stands, and one still undecided there enters no fit. Rule and
 second cap declared on 2026-12-23, before any run was held longer. A run joins HELD_LONGER as it is committed:
-tests/test_flux.py fails while a committed run the rule takes is missing from it, or one it does not take is in it."""
+tests/test_flux.py fails while a committed run the rule takes is missing from it, or one it does not take is in it.
+
+Viscous similarity: the run at theta = 0.16 on the 0.2 mm bed of seed 1 made again with d, u* and nu scaled by
+L, L^(1/2) and L^(3/2) (L = SIMILARITY_L), the same theta and R* in a fluid 2.83 times as viscous as water; its
+flux is judged against the three beds' at that theta (analysis/flux.py similarity). The scaled u* is no power of
+two, so the twin rounds otherwise and is a bed of its own, not the same run (that is tests/test_similarity.py, at
+L = 4). Declared on 2026-12-23, before its run."""
 from analysis import flux, held
+from engines import units
 from store.declare import Run, Study
 from studies import onset
 
@@ -21,6 +28,8 @@ GRID = {(5, 0.0): (0.05, 0.06, 0.07) + HIGHER,                              # 0.
 SEEDS = onset.SEEDS
 HOLD_T_PLUS = 2 * CAP_T_PLUS              # the second cap, observed after the ramp
 HELD_LONGER = ("flux_case5_theta0.08_seed2", "flux_case5_theta0.14_seed2")   # locking, undecided at the first
+SIMILARITY_L = 2.0
+TWIN_OF = "flux_case5_theta0.16_seed1"
 
 
 def flux_run(c, theta, seed, d_mm=0.0):
@@ -37,9 +46,18 @@ def held_longer(r):
     return Run(held.held_name(r.bedset, r.description, to), dict(r.params, duration_t_plus=to))
 
 
+def twin(r, scale=SIMILARITY_L):
+    """The run ``r`` at its theta and R* with d, u* and nu scaled by ``scale``, ``scale``^(1/2) and ^(3/2)."""
+    p = r.params
+    d_mm = 1e3 * units.case(p["case"]).d * scale
+    return Run(r.description.replace("_seed", f"_twin{scale:g}_seed"),
+               dict(p, d_mm=d_mm, u_star=p["u_star"] * scale ** 0.5, nu_mm2_s=1e6 * units.NU * scale ** 1.5))
+
+
 RUNS = tuple(flux_run(c, theta, seed, d_mm) for (c, d_mm), thetas in GRID.items() for theta in sorted(thetas)
              for seed in SEEDS)
 LONGER = {r.description: held_longer(r) for r in RUNS if r.description in HELD_LONGER}
+TWIN = twin(next(r for r in RUNS if r.description == TWIN_OF))
 STUDY = Study("flux", "the Shields threshold from the bedload flux: three grain sizes, eight thetas to twice the "
               f"onset, three beds each, 300 t+ ({HOLD_T_PLUS:g} where undecided), extrapolated to zero",
-              RUNS + tuple(LONGER.values()), lambda root, out: flux.report(RUNS, LONGER, root, out))
+              RUNS + tuple(LONGER.values()) + (TWIN,), lambda root, out: flux.report(RUNS, LONGER, TWIN, root, out))

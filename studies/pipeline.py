@@ -31,9 +31,9 @@ def validate(study):
 
 
 def bed_of(row):
-    """(bed set, case, seed, u_star, contacts, d_mm) of the bed a table row runs on."""
+    """(bed set, case, seed, u_star, contacts, d_mm, nu_mm2_s) of the bed a table row runs on."""
     return (row["preset"], row.get("case", 5), row.get("seed", 1), row.get("u_star", 0.0), Contacts.of(row),
-            row.get("d_mm", 0.0))
+            row.get("d_mm", 0.0), row.get("nu_mm2_s", 0.0))
 
 
 def base_of(bed):
@@ -65,6 +65,7 @@ def bed_command(bed, root="results"):
     return [os.path.join(paths.TABLES, "build_bed.py"), "--preset", bed[0], "--case", str(bed[1]), "--seed", str(bed[2]),
             "--out", bed_folder(root, *bed), "--extra-t-plus", f"{setups.bedset(bed[0]).method.extra_settle_t_plus:g}"] + (
             ["--u-star", repr(bed[3])] if bed[3] else []) + (["--d-mm", repr(bed[5])] if bed[5] else []) + (
+            ["--nu-mm2-s", repr(bed[6])] if bed[6] else []) + (
             variant if contacts != Contacts() else [])
 
 

@@ -117,3 +117,36 @@ def test_a_run_held_longer_decides_the_flux_and_the_first_caps_state_is_kept_bes
     assert row["decision"].state == "steady" and abs(row["decision"].value - 0.05) < 0.002
     assert flux.fitted(row)
     assert "(accelerating), held to 620 t+: 0.05 (steady)" in flux.flux_table([row])[2]
+
+
+def steady_flux(q, stderr, theta=0.16, r_star=4.55, seed=1):
+    trend = decide.Trend(q, stderr, 0.0, 1.0, 1.0, 10, 100.0)
+    return dict(name=f"s{seed}", d_mm=0.2, theta=theta, r_star=r_star, seed=seed,
+                decision=decide.Decision("steady", trend, 0.0, 200.0, 300.0))
+
+
+def test_the_twin_keeps_its_runs_theta_and_r_star_in_another_fluid():
+    import studies.flux
+    from store import params
+    of = next(r for r in studies.flux.RUNS if r.description == studies.flux.TWIN_OF)
+    twin, own = (params.run_case(params.check(dict(r.params, description="x"))) for r in (studies.flux.TWIN, of))
+    assert twin.shields == pytest.approx(own.shields, rel=1e-12) and twin.d_plus == pytest.approx(own.d_plus, rel=1e-12)
+    assert twin.d == pytest.approx(2 * own.d) and twin.nu == pytest.approx(2 ** 1.5 * own.nu)
+
+
+def test_a_twin_is_judged_against_a_new_beds_prediction_interval_from_the_original_beds():
+    originals = [steady_flux(q, 0.002, seed=s) for s, q in ((1, 0.080), (2, 0.087), (3, 0.080))]
+    value, (lo, hi), inside = flux.similarity(steady_flux(0.083, 0.002), originals)
+    half = 4.302653 * np.sqrt(np.var([0.080, 0.087, 0.080], ddof=1) * 4 / 3 + 0.002 ** 2)   # t(0.975, 2 df)
+    assert inside and (lo, hi) == pytest.approx((np.mean([0.080, 0.087, 0.080]) - half, np.mean([0.08, 0.087, 0.08]) + half))
+    assert not flux.similarity(steady_flux(0.12, 0.002), originals)[2]
+    assert flux.similarity(steady_flux(0.083, 0.002), originals[:1]) is None
+
+
+def test_the_committed_twin_moves_as_the_original_beds_do():
+    import studies.flux
+    from store import paths, stored
+    twin = stored.load_run(paths.run_folder(paths.REFERENCE, "shields", studies.flux.TWIN.description))[0]
+    text = flux.similarity_text(twin, flux.rows(studies.flux.RUNS, paths.REFERENCE, studies.flux.LONGER)[0])
+    assert ("not committed yet" in text) == (twin is None)
+    assert twin is None or "the same flux." in text, text

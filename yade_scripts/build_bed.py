@@ -73,6 +73,7 @@ def parse(argv):
     p.add_argument("--convention", default="u_star", help=f"one of {', '.join(units.CONVENTIONS)}")
     p.add_argument("--u-star", type=float, default=0.0, help=f"{params.SPEC['u_star'].meaning}")
     p.add_argument("--d-mm", type=float, default=0.0, help=f"{params.SPEC['d_mm'].meaning}")
+    p.add_argument("--nu-mm2-s", type=float, default=0.0, help=f"{params.SPEC['nu_mm2_s'].meaning}")
     for name in params.CONTACT_FIELDS:
         p.add_argument("--" + name.replace("_", "-"), type=type(params.SPEC[name].default), default=params.SPEC[name].default,
                        help=params.SPEC[name].meaning)
@@ -119,7 +120,7 @@ def parse(argv):
     for name in ("presettle", "settle_step", "remake_contacts", "keep_fluid_forces"):      # not given: the bed set's method's
         if getattr(a, name) is None:
             setattr(a, name, getattr(bedset(a.preset).method, name))
-    for name in ("u_star", "d_mm") + params.CONTACT_FIELDS:
+    for name in ("u_star", "d_mm", "nu_mm2_s") + params.CONTACT_FIELDS:
         if not params.SPEC[name].ok(getattr(a, name)):
             p.exit(2, f"error: {name.replace('_', '-')}: {getattr(a, name)} not allowed ({params.SPEC[name].allowed})\n")
     try:
@@ -132,7 +133,8 @@ def parse(argv):
     if a.from_ is not None and a.contacts == Contacts():
         p.exit(2, "error: from: a bed derived from another needs other contacts (--young-factor, --friction, "
                   "--restitution, --law or --twist)\n")
-    a.case_ = units.case(a.case, a.convention, a.u_star or None, params.diameter(a.d_mm)) if 1 <= a.case <= 6 else None
+    a.case_ = units.case(a.case, a.convention, a.u_star or None, params.diameter(a.d_mm),
+                         params.viscosity(a.nu_mm2_s)) if 1 <= a.case <= 6 else None
     if a.max_t_plus is None and a.case_ is not None:
         a.max_t_plus = MAX_T_PLUS * units.case(a.case, a.convention).time / a.case_.time
     for name, ok, allowed in (("case", a.case_ is not None, "1 to 6"), ("cloud-fraction", 0.05 <= a.cloud_fraction <= packing.MAX_FRACTION,

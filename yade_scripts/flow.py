@@ -30,7 +30,7 @@ def check_bed(folder, case, contacts=Contacts()):
     bed = results.read_json(record) if os.path.exists(record) else None
     row = units.case(case.case, case.convention)
     own = ("" if case.u_star == row.u_star else f" --u-star {case.u_star!r}") + \
-        ("" if case.d == row.d else f" --d-mm {1e3 * case.d:g}")
+        ("" if case.d == row.d else f" --d-mm {1e3 * case.d:g}") + ("" if case.nu == row.nu else f" --nu-mm2-s {1e6 * case.nu:g}")
     if contacts != Contacts():
         own += " " + " ".join(params.contact_options(contacts, "{:g}".format)) + " --from ITS_DEFAULT_CONTACT_BED"
     if bed is not None and bed.get("status", "settled") != "settled":
@@ -44,6 +44,8 @@ def check_bed(folder, case, contacts=Contacts()):
                          f"{bed['case']['u_star']:g} m/s), not case {case.case} ({case.convention}, u* = {case.u_star:g} m/s)")
     if bed["case"]["d"] != case.d:
         raise SystemExit(f"bed: {path} has grains of d = {bed['case']['d']:g} m, not {case.d:g} m")
+    if bed["case"].get("nu", units.NU) != case.nu:
+        raise SystemExit(f"bed: {path} settled in a fluid of nu = {bed['case'].get('nu', units.NU):g} m^2/s, not {case.nu:g}")
     if Contacts.of(bed) != contacts:
         raise SystemExit(f"bed: {path} has the contacts {Contacts.of(bed)}, not {contacts}")
     return bed

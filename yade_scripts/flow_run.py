@@ -66,7 +66,7 @@ def description():
 
 def start(case, out, meta_path):
     """A new run from its bed: fix the bottom row, switch the flow on, record t+ = 0."""
-    bed_dir = bed_folder(P.results_root, P.preset, P.case, P.seed, P.u_star, CONTACTS, P.d_mm)
+    bed_dir = bed_folder(P.results_root, P.preset, P.case, P.seed, P.u_star, CONTACTS, P.d_mm, P.nu_mm2_s)
     bed = flow.load_bed(bed_dir, case, CONTACTS, bool(P.remake_contacts))
     n_fixed = flow.fix_bottom_row(bed, case.d)
     surface = bed["surface_m"][P.surface]
@@ -118,7 +118,8 @@ def main():
     if is_complete(meta_path, out):
         return
     if flow.latest_checkpoint(out) is None:          # bad input stops here, before anything is written
-        flow.check_bed(bed_folder(P.results_root, P.preset, P.case, P.seed, P.u_star, CONTACTS, P.d_mm), case, CONTACTS)
+        flow.check_bed(bed_folder(P.results_root, P.preset, P.case, P.seed, P.u_star, CONTACTS, P.d_mm, P.nu_mm2_s),
+                       case, CONTACTS)
     lock = results.hold_lock(out)                    # held until this process ends
     if lock is None:
         sys.exit(f"run {description()}: another process is running it in {out}; not started")
