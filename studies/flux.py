@@ -6,7 +6,9 @@ the q_star column, bit for bit in the others). Grid and cap declared on 2026-12-
 
 A run whose flux its cap leaves neither steady nor locked (analysis/flux.py UNDECIDED) is held to a second cap,
 HOLD_T_PLUS observed, made again from t+ = 0 on its own bed, so that over the first cap it is the committed run bit
-for bit (tests/test_flux.py); the held run's state stands, and one still undecided there enters no fit. Rule and
+for bit (tests/test_flux.py), and ends short of the second cap if its bed is at rest again past the first
+(yade_scripts/flow_run.py stop_at_rest_t_plus). The held run's state stands; one still undecided there enters no
+fit. Rule and
 second cap declared on 2026-12-23, before any run was held longer. A run joins HELD_LONGER as it is committed:
 tests/test_flux.py fails while a committed run the rule takes is missing from it, or one it does not take is in it.
 
@@ -41,9 +43,9 @@ def flux_run(c, theta, seed, d_mm=0.0):
 
 
 def held_longer(r):
-    """The run ``r`` on its bed, held to the second cap."""
-    to = r.params["ramp_t_plus"] + HOLD_T_PLUS
-    return Run(held.held_name(r.bedset, r.description, to), dict(r.params, duration_t_plus=to))
+    """The run ``r`` on its bed, held to the second cap, or ended at rest past the first (flow_run.py)."""
+    to, first = (r.params["ramp_t_plus"] + cap for cap in (HOLD_T_PLUS, CAP_T_PLUS))
+    return Run(held.held_name(r.bedset, r.description, to), dict(r.params, duration_t_plus=to, stop_at_rest_t_plus=first))
 
 
 def twin(r, scale=SIMILARITY_L):

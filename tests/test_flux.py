@@ -96,7 +96,7 @@ def test_every_committed_run_held_longer_starts_as_its_first_caps_run_bit_for_bi
         run = stored.load_run(paths.run_folder(paths.REFERENCE, longer.bedset, longer.description))[0]
         if cut is not None and run is not None:
             assert held.same_start(cut, run), longer.description
-            assert run.series["t_plus"][-1] >= longer.params["duration_t_plus"] - 0.05
+            assert run.series["t_plus"][-1] >= longer.params["duration_t_plus"] - 0.05 or run.meta.get("stopped_at_rest")
 
 
 def test_a_run_held_longer_decides_the_flux_and_the_first_caps_state_is_kept_beside_it(tmp_path):
