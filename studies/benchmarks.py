@@ -113,7 +113,8 @@ RUN_GROUPS = (("quick, ensemble, readings", quick.RUNS + ensemble.RUNS + reading
               ("table1, readings across the cases (study beds)", table1.RUNS + readings.ACROSS),
               ("readings on the deep bed (depth32)", readings.DEEP),
               ("sensitivity (quick beds and two larger)", sensitivity.RUNS),
-              ("decided: runs held to 300 t+ from t+ = 0", decided.RUNS), ("flux (onset beds, 320 t+)", flux.RUNS),
+              ("decided: runs held to 300 t+ from t+ = 0, or to rest", decided.RUNS),
+              ("flux (onset beds, 320 t+; 620 where held longer)", flux.STUDY.runs),
               ("bed age (flux beds, aged first)", bed_age.RUNS))
 
 
@@ -123,10 +124,11 @@ def runs_cost(root):
     for name, declared in RUN_GROUPS:
         by_cpu = {}
         for r in stored.of_declared(declared, root)[0]:
-            by_cpu.setdefault(r.meta["machine"]["cpu"], []).append((r.meta["wall_time_s"], r.meta["params"]["duration_t_plus"]))
+            by_cpu.setdefault(r.meta["machine"]["cpu"], []).append((r.meta["wall_time_s"], round(r.series["t_plus"][-1])))
         for cpu, found in sorted(by_cpu.items()):
             t = [w for w, _ in found]
-            lengths = "/".join(f"{x:g}" for x in sorted({x for _, x in found}))
+            made = sorted({x for _, x in found})     # a run ended at rest is shorter than its table line
+            lengths = "/".join(f"{x:g}" for x in made) if len(made) <= 3 else f"{made[0]:g}-{made[-1]:g}"
             lines.append(f"| {name} | {cpu} | {len(t)} | {lengths} | {statistics.median(t):.0f} s | {min(t):.0f} s | "
                          f"{max(t):.0f} s | {sum(t) / 3600:.1f} h |")
     return "\n".join(lines + ["", "Each run on one thread, most of them beside another job on the second core."])
