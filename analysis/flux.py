@@ -110,16 +110,26 @@ class Threshold:
     beds: int
 
 
-def threshold(rows, b=None):
-    """The Threshold of one grain size's flux rows, with the bootstrap over beds (b free, or fixed at ``b``);
-    None if it cannot be fitted. A bed enters once its own steady fluxes could fix the fit (MIN_THETAS
-    distinct thetas, MIN_THETAS_FIXED with b fixed): a bed of fewer would leave a draw of it alone unfitted."""
+def entering(rows, b=None):
+    """{seed: [(theta, q*)]} of the beds whose own steady fluxes could fix the fit (MIN_THETAS distinct thetas,
+    MIN_THETAS_FIXED with b fixed): a bed of fewer would leave a bootstrap draw of it alone unfitted."""
     beds = {}
     for r in sorted(rows, key=lambda r: (r["seed"], r["theta"])):
         if fitted(r):
             beds.setdefault(r["seed"], []).append((r["theta"], r["decision"].value))
     least = MIN_THETAS if b is None else MIN_THETAS_FIXED
-    beds = {seed: points for seed, points in beds.items() if len({t for t, _ in points}) >= least}
+    return {seed: points for seed, points in beds.items() if len({t for t, _ in points}) >= least}
+
+
+def bed_by_bed(rows, b=None):
+    """{seed: (theta_c, a, b)} of each entering bed fitted alone: how far the beds agree before they are pooled."""
+    return {seed: fit(points, b) for seed, points in entering(rows, b).items()}
+
+
+def threshold(rows, b=None):
+    """The Threshold of one grain size's flux rows, with the bootstrap over beds (b free, or fixed at ``b``);
+    None if it cannot be fitted (analysis/flux.py entering: which beds enter)."""
+    beds = entering(rows, b)
     points = [pt for b in beds.values() for pt in b]
     best = fit(points, b)
     if best is None:
@@ -180,9 +190,16 @@ def interval_text(law):
     return f"{law.interval[0]:.3f}-{law.interval[1]:.3f}" if law.beds > 1 else "one bed: no interval"
 
 
+def alone_text(sized):
+    """Each entering bed's theta_c and b fitted alone (b free); theta_c = 0 is the fit's bound."""
+    fits = bed_by_bed(sized)
+    return "; ".join(f"seed {seed}: " + (f"{c:.3f}" if c > 0 else "0 (its bound)") + f", b {b:.2f}"
+                     for seed, (c, _, b) in fits.items()) or "-"
+
+
 def threshold_row(d_mm, sized):
-    """A size's row of the threshold table: theta_c and b with their intervals, against the experiments, and
-    theta_c with b fixed at Lobkovsky et al.'s."""
+    """A size's row of the threshold table: theta_c and b with their intervals, against the experiments, each
+    bed alone, and theta_c with b fixed at Lobkovsky et al.'s."""
     law, fixed = threshold(sized), threshold(sized, reference.LOBKOVSKY_FLUX_EXPONENT[0])
     with_b = f"fewer than {MIN_THETAS_FIXED} thetas"
     if fixed:
@@ -190,14 +207,14 @@ def threshold_row(d_mm, sized):
             if fixed.beds > 1 else ""
         with_b = f"{fixed.theta_c:.3f} ({interval_text(fixed)}{judged})"
     if law is None:
-        return (f"| {d_mm:g} | fewer than {MIN_THETAS} thetas with a steady flux | - | {with_b} | "
+        return (f"| {d_mm:g} | fewer than {MIN_THETAS} thetas with a steady flux | - | - | {with_b} | "
                 f"{sum(map(fitted, sized))} | - | - |")
     lo, hi = law.interval
     if law.beds < 2:                # a bed-to-bed interval is what the comparison is judged on
-        return (f"| {d_mm:g} | {law.theta_c:.3f} (one bed: no interval) | {law.b:.2f} | {with_b} | {law.points}, 1 | "
+        return (f"| {d_mm:g} | {law.theta_c:.3f} (one bed: no interval) | {law.b:.2f} | - | {with_b} | {law.points}, 1 | "
                 "not judged on one bed | not judged on one bed |")
     return (f"| {d_mm:g} | {law.theta_c:.3f} ({interval_text(law)}) | {law.b:.2f} ({law.b_interval[0]:.2f}-"
-            f"{law.b_interval[1]:.2f}) | {with_b} | {law.points}, {law.beds} | {shields.laminar_text(lo, hi)} | "
+            f"{law.b_interval[1]:.2f}) | {alone_text(sized)} | {with_b} | {law.points}, {law.beds} | {shields.laminar_text(lo, hi)} | "
             f"{reference.laminar_verdict(lo, hi, reference.REGIME_NOT_STATED)[0][1]} |")
 
 
@@ -221,11 +238,13 @@ def markdown(found, missing):
     b, pm = reference.LOBKOVSKY_FLUX_EXPONENT
     head = ["", "theta_c from q* = a (theta - theta_c)^b, b free, over the steady fluxes above zero (95 %: bootstrap "
             "over beds and, within them, thetas), against the laminar experiments:", "",
-            f"| d, mm | theta_c | b (Lobkovsky et al. 2008: {b:g} ± {pm:g}) | theta_c with b = {b:g} | fluxes, beds | "
-            "laminar experiments | Rice et al. (2017), regime not stated |", "|---|---|---|---|---|---|---|"]
+            f"| d, mm | theta_c | b (Lobkovsky et al. 2008: {b:g} ± {pm:g}) | each bed alone: theta_c, b | "
+            f"theta_c with b = {b:g} | fluxes, beds | laminar experiments | Rice et al. (2017), regime not stated |",
+            "|---|---|---|---|---|---|---|---|"]
     rows = [threshold_row(d_mm, sized) for d_mm, sized in by_size(found).items()]
     older = sum(m.endswith("(no q_star column)") for m in missing)
-    left = [f"Still to run: {len(missing)} of the study's {len(found) + len(missing)} runs (yade_scripts/flux.table), "
+    left = [f"Still to run: {len(missing)} of the sweep's {len(found) + len(missing)} runs (yade_scripts/flux.table; "
+            f"the similarity twin apart), "
             f"{older} of them watched before runs recorded q*, to be run again."] if missing else []
     return "\n".join(flux_table(found) + head + rows + [""] * bool(left) + left) + "\n"
 

@@ -150,3 +150,12 @@ def test_the_committed_twin_moves_as_the_original_beds_do():
     text = flux.similarity_text(twin, flux.rows(studies.flux.RUNS, paths.REFERENCE, studies.flux.LONGER)[0])
     assert ("not committed yet" in text) == (twin is None)
     assert twin is None or "the same flux." in text, text
+
+
+def test_each_bed_fitted_alone_shows_a_pure_power_law_at_the_fits_bound():
+    thetas = (0.08, 0.1, 0.12, 0.14)
+    rows = [steady_flux(3.0 * (t - 0.05) ** 1.75, 1e-4, theta=t, seed=1) for t in thetas] + \
+        [steady_flux(40.0 * t ** 3.0, 1e-4, theta=t, seed=2) for t in thetas]     # theta_c = 0
+    fits = flux.bed_by_bed(rows)
+    assert fits[1][0] == pytest.approx(0.05, abs=1e-3) and fits[2][0] == 0.0
+    assert flux.alone_text(rows) == "seed 1: 0.050, b 1.75; seed 2: 0 (its bound), b 3.00"
