@@ -250,13 +250,15 @@ def markdown(found, missing):
 
 
 def for_diagram(found):
-    """[(d_mm, R*, theta_c, interval)] of each size whose threshold can be fitted over two beds or more, for the
-    Shields diagram."""
+    """[(d_mm, R*, theta_c, interval, reading)] of each size's threshold fitted over two beds or more, b free and
+    with b fixed at Lobkovsky et al.'s (the reading names which), for the Shields diagram."""
+    b = reference.LOBKOVSKY_FLUX_EXPONENT[0]
     out = []
     for d_mm, sized in by_size(found).items():
-        law = threshold(sized)
-        if law is not None and law.beds > 1:
-            out.append((d_mm, float(np.mean([r["r_star"] for r in sized])), law.theta_c, law.interval))
+        r_star = float(np.mean([r["r_star"] for r in sized]))
+        for law, reading in ((threshold(sized), "b free"), (threshold(sized, b), f"b = {b:g}")):
+            if law is not None and law.beds > 1:
+                out.append((d_mm, r_star, law.theta_c, law.interval, reading))
     return out
 
 

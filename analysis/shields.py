@@ -159,7 +159,8 @@ def curves(ax):
 def figure(out, from_flux=()):
     """A panel per flow: the runs (filled: resolved motion), the onset bracket (bar) and the
     v_t+ = V_SMALL crossing with its bracket (star), beside the empirical curves; on the coupled flow's panel
-    also ``from_flux``, [(d_mm, R*, theta_c, (low, high))] of the flux study (diamond, its 95 % bar)."""
+    also ``from_flux``, [(d_mm, R*, theta_c, (low, high), reading)] of the flux study (diamond, its 95 % bar: open
+    with b free, filled with b fixed, drawn a little to the right)."""
     found = thresholds(out)
     profiles = sorted({p for _, p in found})
     fig, axes = subplots(1, len(profiles), figsize=(3.3 * len(profiles), 3.6), sharey=True, squeeze=False)
@@ -181,9 +182,11 @@ def figure(out, from_flux=()):
                 ax.errorbar(grain_reynolds(mid, th["dstar"]) * (1.08 if fmt == "*" else 1.0), mid,
                             yerr=[[mid - low], [high - mid]], fmt=fmt, ms=7, color=colour, lw=1.2, capsize=2,
                             label=f"{what}, d = {d_mm:g} mm")
-        for d_mm, r_star, theta_c, (low, high) in (from_flux if profile == "coupled" else ()):
-            ax.errorbar(r_star, theta_c, yerr=[[theta_c - low], [high - theta_c]], fmt="D", ms=5, mfc="white",
-                        color=size_style(d_mm)[0], capsize=2, label=f"flux to zero, d = {d_mm:g} mm")
+        for d_mm, r_star, theta_c, (low, high), reading in (from_flux if profile == "coupled" else ()):
+            free = reading == "b free"
+            ax.errorbar(r_star * (1.0 if free else 1.12), theta_c, yerr=[[theta_c - low], [high - theta_c]], fmt="D",
+                        ms=5, mfc="white" if free else size_style(d_mm)[0], color=size_style(d_mm)[0], capsize=2,
+                        label=f"flux to zero ({reading}), d = {d_mm:g} mm")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("$R_* = u_* d / \\nu$")

@@ -159,3 +159,11 @@ def test_each_bed_fitted_alone_shows_a_pure_power_law_at_the_fits_bound():
     fits = flux.bed_by_bed(rows)
     assert fits[1][0] == pytest.approx(0.05, abs=1e-3) and fits[2][0] == 0.0
     assert flux.alone_text(rows) == "seed 1: 0.050, b 1.75; seed 2: 0 (its bound), b 3.00"
+
+
+def test_the_shields_diagram_gets_both_readings_of_a_size_fitted_over_two_beds():
+    rng = np.random.default_rng(17)
+    two = flux_rows(0.06, 2.0, 1.75, (0.08, 0.1, 0.12, 0.14, 0.16), (1, 2), 0.05, rng)
+    drawn = flux.for_diagram(two)
+    assert [(d, reading) for d, _, _, _, reading in drawn] == [(0.2, "b free"), (0.2, "b = 1.75")]
+    assert all(lo <= c <= hi for _, _, c, (lo, hi), _ in drawn)
