@@ -29,7 +29,7 @@ from scipy import stats
 
 from analysis import decide, reference, shields
 from analysis.style import block, finish, styled, subplots
-from store import paths, stored
+from store import stored
 
 MIN_THETAS = 4            # three parameters and one degree of freedom
 MIN_THETAS_FIXED = 3      # b fixed at Lobkovsky et al.'s: two parameters and one degree of freedom
@@ -297,25 +297,27 @@ def similarity(twin, originals, level=0.95):
     return value, (lo, hi), bool(lo <= value <= hi)
 
 
-def similarity_text(twin_run, found):
-    """The similarity line of the flux page: the twin against the original beds at its theta and size."""
-    row = run_flux(twin_run) if twin_run is not None else None
+def similarity_text(row, found):
+    """The similarity line of the flux page: the twin's flux row (None: not committed) against the original beds at
+    its theta and R*."""
     if row is None:
         return "Viscous similarity: its run (d, u* and nu scaled, theta and R* kept) is not committed yet."
     same = [r for r in found if r["theta"] == row["theta"] and abs(r["r_star"] - row["r_star"]) < 1e-6 * row["r_star"]]
     judged = similarity(row, same)
-    head = (f"Viscous similarity: at theta = {row['theta']:.3g}, R* = {row['r_star']:.3g}, grains of {row['d_mm']:g} mm "
-            f"(q* = {_flux_text(row['decision'])})")
+    head = (f"Viscous similarity: at theta = {row['theta']:.3g}, R* = {row['r_star']:.3g}, grains of {row['d_mm']:g} mm, "
+            f"q* = {_cell(row)}")
+    if not fitted(row):
+        return head + "; not judged until its flux is steady (held longer, as the sweep's runs are)."
     if judged is None:
-        return head + f" against {len(same)} original beds: not judged (fewer than two steady fluxes to compare with)."
+        return head + f", against {len(same)} original beds: not judged (fewer than two of them steady)."
     value, (lo, hi), inside = judged
-    return (head + f" against the {len(same)} original beds' 95 % prediction interval of a new bed, {lo:.3g}-{hi:.3g}: "
+    return (head + f", against the {len(same)} original beds' 95 % prediction interval of a new bed, {lo:.3g}-{hi:.3g}: "
             + ("the same flux." if inside else "a different flux."))
 
 
 def report(declared, longer, twin, root, out):
     found, missing = rows(declared, root, longer)
-    twin_run = stored.load_run(paths.run_folder(root, twin.bedset, twin.description))[0]
+    twin_rows = rows([twin], root, longer)[0]
     blocks = block("flux", found, missing, markdown, figure, out)
-    blocks["similarity"] = similarity_text(twin_run, found)
+    blocks["similarity"] = similarity_text(twin_rows[0] if twin_rows else None, found)
     return blocks

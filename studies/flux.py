@@ -14,7 +14,8 @@ tests/test_flux.py fails while a committed run the rule takes is missing from it
 
 Viscous similarity: the run at theta = 0.16 on the 0.2 mm bed of seed 1 made again with d, u* and nu scaled by
 L, L^(1/2) and L^(3/2) (L = SIMILARITY_L), the same theta and R* in a fluid 2.83 times as viscous as water; its
-flux is judged against the three beds' at that theta (analysis/flux.py similarity). The scaled u* is no power of
+flux is judged against the three beds' at that theta (analysis/flux.py similarity), once steady: the twin is held
+longer by the same rule as the sweep's runs. The scaled u* is no power of
 two, so the twin rounds otherwise and is a bed of its own, not the same run (that is tests/test_similarity.py, at
 L = 4). Declared on 2026-12-23, before its run."""
 from analysis import flux, held
@@ -29,7 +30,8 @@ GRID = {(5, 0.0): (0.05, 0.06, 0.07) + HIGHER,                              # 0.
         (onset.SMALLER_CASE, onset.SMALLER_D_MM): (0.06, 0.07, 0.09) + HIGHER}   # 0.1 mm: onset 0.07-0.08
 SEEDS = onset.SEEDS
 HOLD_T_PLUS = 2 * CAP_T_PLUS              # the second cap, observed after the ramp
-HELD_LONGER = ("flux_case5_theta0.08_seed2", "flux_case5_theta0.14_seed2")   # locking, undecided at the first
+HELD_LONGER = ("flux_case5_theta0.08_seed2", "flux_case5_theta0.14_seed2",    # locking, undecided at the first
+               "flux_case5_theta0.16_twin2_seed1")                              # undecided
 SIMILARITY_L = 2.0
 TWIN_OF = "flux_case5_theta0.16_seed1"
 
@@ -58,8 +60,8 @@ def twin(r, scale=SIMILARITY_L):
 
 RUNS = tuple(flux_run(c, theta, seed, d_mm) for (c, d_mm), thetas in GRID.items() for theta in sorted(thetas)
              for seed in SEEDS)
-LONGER = {r.description: held_longer(r) for r in RUNS if r.description in HELD_LONGER}
 TWIN = twin(next(r for r in RUNS if r.description == TWIN_OF))
+LONGER = {r.description: held_longer(r) for r in RUNS + (TWIN,) if r.description in HELD_LONGER}
 STUDY = Study("flux", "the Shields threshold from the bedload flux: three grain sizes, eight thetas to twice the "
               f"onset, three beds each, 300 t+ ({HOLD_T_PLUS:g} where undecided), extrapolated to zero",
-              RUNS + tuple(LONGER.values()) + (TWIN,), lambda root, out: flux.report(RUNS, LONGER, TWIN, root, out))
+              RUNS + (TWIN,) + tuple(LONGER.values()), lambda root, out: flux.report(RUNS, LONGER, TWIN, root, out))

@@ -83,7 +83,7 @@ def test_the_summary_judges_a_threshold_against_the_laminar_experiments_only_ove
 def test_the_runs_held_longer_are_exactly_the_committed_runs_their_first_cap_left_undecided():
     import studies.flux
     from store import paths
-    found, _ = flux.rows(studies.flux.RUNS, paths.REFERENCE)
+    found, _ = flux.rows(studies.flux.RUNS + (studies.flux.TWIN,), paths.REFERENCE)
     assert flux.undecided_at_cap(found) == sorted(studies.flux.HELD_LONGER)
 
 
@@ -146,10 +146,11 @@ def test_a_twin_is_judged_against_a_new_beds_prediction_interval_from_the_origin
 def test_the_committed_twin_moves_as_the_original_beds_do():
     import studies.flux
     from store import paths, stored
-    twin = stored.load_run(paths.run_folder(paths.REFERENCE, "shields", studies.flux.TWIN.description))[0]
-    text = flux.similarity_text(twin, flux.rows(studies.flux.RUNS, paths.REFERENCE, studies.flux.LONGER)[0])
-    assert ("not committed yet" in text) == (twin is None)
-    assert twin is None or "the same flux." in text, text
+    twin = flux.rows([studies.flux.TWIN], paths.REFERENCE, studies.flux.LONGER)[0]
+    text = flux.similarity_text(twin[0] if twin else None, flux.rows(studies.flux.RUNS, paths.REFERENCE,
+                                                                    studies.flux.LONGER)[0])
+    assert ("not committed yet" in text) == (not twin)
+    assert not twin or not flux.fitted(twin[0]) or "the same flux." in text, text
 
 
 def test_each_bed_fitted_alone_shows_a_pure_power_law_at_the_fits_bound():
