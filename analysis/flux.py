@@ -150,7 +150,8 @@ def threshold(rows, b=None):
 def rows(declared, root, longer=None):
     """(flux rows of the declared runs that have a q_star series, the names of the rest, the held runs not yet
     stored among them). ``longer``: {a declared run's description: its run held longer (a Run)}."""
-    longer = longer or {}
+    names = {r.description for r in declared}
+    longer = {first: h for first, h in (longer or {}).items() if first in names}
     done, missing = stored.of_declared(declared, root)
     held, missing_held = stored.of_declared(list(longer.values()), root)
     held = {h.name: h for h in held}
