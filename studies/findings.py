@@ -297,7 +297,7 @@ def steadiness(root):
         return {s: states.count(s) for s in ("steady", "drifting", "locked")}
     rule, test = count(VT), count(claims.Ordinate(chosen=choices.Choices(rule="test")))
     return (f"Of the {len(near)} committed Eq. 9 runs of quick, ensemble and table1 with P/d between {NEAR[0]:.2f} and "
-            f"{NEAR[1]:.2f} (P+ = 1 to 1.6 for Case 5; {held_longer} of them read held to 300 t+), by the 10 % rule "
+            f"{NEAR[1]:.2f} (P+ = 1 to 1.6 for Case 5; {held_longer} of them read held longer, to 300 t+ or to rest), by the 10 % rule "
             f"{rule['steady']} are steady, {rule['drifting']} still drift across their averaging window and "
             f"{rule['locked']} are locked: a drifting value enters no fit and no claim. By the trend test, "
             f"{test['steady']} are steady, {test['locked']} locked and {test['drifting']} drifting or undecided "
