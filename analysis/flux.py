@@ -244,7 +244,8 @@ def markdown(found, missing):
             "|---|---|---|---|---|---|---|---|"]
     rows = [threshold_row(d_mm, sized) for d_mm, sized in by_size(found).items()]
     older = sum(m.endswith("(no q_star column)") for m in missing)
-    left = [f"Still to run: {len(missing)} of the sweep's {len(found) + len(missing)} runs (yade_scripts/flux.table; "
+    made = len(found) + sum(r["held_to"] is not None for r in found)      # a row held longer is two runs
+    left = [f"Still to run: {len(missing)} of the sweep's {made + len(missing)} runs (yade_scripts/flux.table; "
             f"the similarity twin apart), "
             f"{older} of them watched before runs recorded q*, to be run again."] if missing else []
     return "\n".join(flux_table(found) + head + rows + [""] * bool(left) + left) + "\n"
