@@ -305,11 +305,11 @@ def similarity_text(row, found):
     if row is None:
         return "Viscous similarity: its run (d, u* and nu scaled, theta and R* kept) is not committed yet."
     same = [r for r in found if r["theta"] == row["theta"] and abs(r["r_star"] - row["r_star"]) < 1e-6 * row["r_star"]]
-    judged = similarity(row, same)
     head = (f"Viscous similarity: at theta = {row['theta']:.3g}, R* = {row['r_star']:.3g}, grains of {row['d_mm']:g} mm, "
             f"q* = {_cell(row)}")
     if not fitted(row):
         return head + "; not judged until its flux is steady (held longer, as the sweep's runs are)."
+    judged = similarity(row, same)
     if judged is None:
         return head + f", against {len(same)} original beds: not judged (fewer than two of them steady)."
     value, (lo, hi), inside = judged

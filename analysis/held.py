@@ -7,8 +7,8 @@ from dataclasses import replace
 import numpy as np
 
 from analysis import decide, figures, steady
-from engines import rest
 from analysis.style import block, styled, subplots
+from engines import rest
 from store import stored
 from store.paths import run_folder
 
@@ -132,7 +132,6 @@ def calibration(short_far, held_far):
                         "above with a linear drift added to their own samples:", power_rows(testable)])
 
 
-@styled
 def rest_stop(run, after_t_plus):
     """The first checkpoint t+ >= ``after_t_plus`` at which the held run's bed is at rest (engines/rest.py
     flow_at_rest), the rule flow_run.py applies with stop_at_rest_t_plus; None if it never is."""
@@ -163,6 +162,7 @@ def rest_stop_table(found, after_t_plus):
     return "\n".join(lines)
 
 
+@styled
 def figure(found):
     """v_t+ of each held run against t+, its first window's end marked."""
     fig, ax = subplots(figsize=(6.0, 3.6))

@@ -8,16 +8,16 @@ A run whose flux its cap leaves neither steady nor locked (analysis/flux.py UNDE
 HOLD_T_PLUS observed, made again from t+ = 0 on its own bed, so that over the first cap it is the committed run bit
 for bit (tests/test_flux.py), and ends short of the second cap if its bed is at rest again past the first
 (yade_scripts/flow_run.py stop_at_rest_t_plus). The held run's state stands; one still undecided there enters no
-fit. Rule and
-second cap declared on 2026-12-23, before any run was held longer. A run joins HELD_LONGER as it is committed:
-tests/test_flux.py fails while a committed run the rule takes is missing from it, or one it does not take is in it.
+fit. Rule and second cap declared on 2026-12-23, before any run was held longer. A run joins HELD_LONGER as it is
+committed: tests/test_flux.py fails while a committed run the rule takes is missing from it, or one it does not
+take is in it.
 
 Viscous similarity: the run at theta = 0.16 on the 0.2 mm bed of seed 1 made again with d, u* and nu scaled by
 L, L^(1/2) and L^(3/2) (L = SIMILARITY_L), the same theta and R* in a fluid 2.83 times as viscous as water; its
 flux is judged against the three beds' at that theta (analysis/flux.py similarity), once steady: the twin is held
-longer by the same rule as the sweep's runs. The scaled u* is no power of
-two, so the twin rounds otherwise and is a bed of its own, not the same run (that is tests/test_similarity.py, at
-L = 4). Declared on 2026-12-23, before its run."""
+longer by the same rule as the sweep's runs. The scaled u* is no power of two, so the twin rounds otherwise and is
+a bed of its own, not the same run (that is tests/test_similarity.py, at L = 4). Declared on 2026-12-23, before
+its run."""
 from analysis import flux, held
 from engines import units
 from store.declare import Run, Study
