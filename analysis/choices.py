@@ -6,8 +6,8 @@ analysis/robustness.py judges every claim under each). Declared on 2026-12-23, b
   standard errors; "test": analysis/decide.py's trend test on batch means of several autocorrelation times, its
   states steady and locked kept, locking, accelerating and undecided read as drifting. The 10 % rule stays the
   default while the runs it judges are 30 t+ on the quick beds: their 10 t+ after the ramp hold two batches of
-  5 t+, fewer than the test's four, so under the test every such run is undecided (docs/studies/decided.md
-  measures the rule's power: none below drifts of 50 %).
+  5 t+, fewer than the test's four, so under the test every such run still moving is undecided
+  (docs/studies/decided.md measures the rule's power: none below drifts of 50 %).
 - keep_drifting: drifting runs enter the fits and the decades as if steady (default: left out).
 - window: the averaging window (analysis/steady.py WINDOWS): the last third (default), the last half, or after
   t+ = 40; a run that ends before its window holds four samples is undecided under it.

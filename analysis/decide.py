@@ -10,15 +10,19 @@ the ramp ends), batches of max(BATCH_TAU tau_int, BATCH_MIN_T_PLUS), tau_int by 
 about a parabola (a trend, straight or bending, would lengthen it). The batch means' least-squares slope is tested two-sided at
 ALPHA with n - 2 degrees of freedom; the mean's standard error is theirs over sqrt(n).
 The state:
-- undecided: fewer than MIN_BATCHES batches, too short a window to test a trend;
-- locked: the window's mean not resolved (at most RESOLVED_SIGMA standard errors, or not above the settling
-  residual, the bed's motion before the flow reaches it): the bed is at rest;
+- locked: the window's mean not above the settling residual (the bed's motion before the flow reaches it),
+  whatever the window's length, or not resolved (at most RESOLVED_SIGMA standard errors): the bed is at rest;
+- undecided: a mean above the settling residual over fewer than MIN_BATCHES batches, too short a window to
+  test a trend;
 - steady: resolved, no significant trend;
 - locking: resolved and falling significantly; accelerating: resolved and rising significantly.
 A run that is locking or locked carries its decay time: -1 / the slope of ln v over the samples after the ramp
 whose v lies above the settling residual.
 Every criterion here was fixed on 2026-12-23, before the runs held to 300 t+ (studies/decided.py) existed; its
 false alarms on the runs far from the threshold and its power on drifts added to their noise: calibration().
+One order was changed on 2026-12-24, after three held runs had ended undecided at rest: the settling-residual
+arm of "locked" needs no batches, so it is read before the batch count (a window at rest too short for four
+batches of its own slow noise was called undecided before; the rest stop ends runs on such windows).
 """
 from dataclasses import dataclass
 
@@ -139,9 +143,11 @@ def decide(t, v, ramp_t_plus=20.0, window=DEFAULT_WINDOW):
     if np.count_nonzero(inside) < 4:
         raise ValueError(f"decide: only {np.count_nonzero(inside)} samples after t+ = {start:g}; run longer")
     line = trend(t[inside], v[inside])
-    if line.batches < MIN_BATCHES:
+    if not line.mean > floor:
+        state = "locked"
+    elif line.batches < MIN_BATCHES:
         state = "undecided"
-    elif not (line.mean > RESOLVED_SIGMA * line.mean_stderr and line.mean > floor):
+    elif not line.mean > RESOLVED_SIGMA * line.mean_stderr:
         state = "locked"
     elif line.p_value >= ALPHA:
         state = "steady"

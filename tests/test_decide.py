@@ -64,7 +64,23 @@ def test_a_window_too_short_for_its_correlation_is_undecided():
     """A 30 t+ run has a 10 t+ window after its 20 t+ ramp: two 5 t+ batches, too few to test a trend."""
     rng = np.random.default_rng(5)
     t = np.arange(301) * DT
-    assert decide.decide(t, 0.5 + ar1(t.size, 0.9, 0.01, rng), 20.0).state == "undecided"
+    v = 0.5 + ar1(t.size, 0.9, 0.01, rng)
+    v[t <= 1] = 1e-6                         # the settling residual before the flow
+    decision = decide.decide(t, v, 20.0)
+    assert decision.trend.batches < decide.MIN_BATCHES and decision.state == "undecided"
+
+
+def test_a_bed_back_at_rest_is_locked_however_short_its_window():
+    """A window below the settling residual needs no trend test: the same short window at rest is locked,
+    and a slow noise that leaves it fewer than four batches does not make it undecided."""
+    rng = np.random.default_rng(6)
+    t = np.arange(301) * DT
+    v = 1e-9 * (1 + ar1(t.size, 0.99, 0.05, rng))
+    v[t <= 1] = 1e-6
+    decision = decide.decide(t, v, 20.0)
+    assert decision.trend.batches < decide.MIN_BATCHES and decision.state == "locked"
+    v[t > 1] += 2e-6                         # the same noise just above the residual: too short to say
+    assert decide.decide(t, v, 20.0).state == "undecided"
 
 
 def test_a_window_it_does_not_know_is_refused():
