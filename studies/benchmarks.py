@@ -6,11 +6,14 @@ import statistics
 
 from store import paths, results, stored
 from store.declare import Study
-from studies import bed_age, cessation, decided, ensemble, flux, onset, quick, readings, sensitivity, shields, table1
+from store.params import SPEC
+from studies import (bed_age, cessation, convergence, decided, ensemble, flux, onset, quick, readings, sensitivity,
+                     shields, table1)
 
 PAPER_SPHERES = 136_000       # the paper's domain for Case 5 (studies/paper.py's largest bed set)
-PAPER_STEPS = 100.0 / 2e-4    # a paper run: 100 t+ at the collision step
-RUN_STEPS = 30.0 / 2e-4       # a 30 t+ run of the convergence study
+STEPS_PER_T_PLUS = 1 / 2e-4   # at the collision step
+PAPER_STEPS = 100.0 * STEPS_PER_T_PLUS    # a paper run: 100 t+
+RUN_STEPS = 30.0 * STEPS_PER_T_PLUS       # a 30 t+ run of the convergence study
 TARGETS = dict(remade_over_loaded=0.65, second_thread=1.4)   # at the largest bed: what remade contacts should reach
 
 
@@ -185,6 +188,66 @@ def compact(root):
                               f"remaking its contacts: {kept or 'none yet'}."])
 
 
+BUILD_RATIO_BEDS = "cell40real"   # the 6 380-sphere real-contact beds, built on more than one CPU
+
+
+def build_minutes(root, cpu):
+    """The median build of the BUILD_RATIO_BEDS beds on ``cpu``, minutes (None if none was built there)."""
+    found = [results.read_json(p) for p in glob.glob(os.path.join(root, BUILD_RATIO_BEDS, "beds", "*", "bed.json"))]
+    minutes = [b["wall_time_s"] / 60 for b in found if b["machine"]["cpu"] == cpu and b.get("threads") == 1]
+    return statistics.median(minutes) if minutes else None
+
+
+def largest_plan(root):
+    """The 80 x 48 d bed's build and runs (studies/convergence.py LARGE) on each CPU that has not measured that
+    bed: the CPU's flow step on a bed both CPUs measured, times the ratio of the largest bed's step to that bed's
+    on the CPU that measured both; the bed's build, its recorded build times the two CPUs' ratio on the
+    BUILD_RATIO_BEDS beds. Scaled, not measured."""
+    record = results.read_json(os.path.join(root, LARGEST_BED))
+    largest = bodies_of(record)
+    found = [results.read_json(p) for p in sorted(glob.glob(os.path.join(root, "bench", "flow_speed*.json")))]
+    full = next((m for m in found if any(b["n_bodies"] == largest for b in m["beds"])), None)
+    if full is None:
+        return "Not measured yet: /usr/bin/python3 -m bench.flow_speed on the 80 x 48 d bed."
+    plans = [cpu_plan(root, m, full, record) for m in found if m is not full]
+    return "\n\n".join(p for p in plans if p) or "Every CPU measured has measured the 80 x 48 d bed."
+
+
+def cpu_plan(root, m, full, record):
+    """The plan's paragraph for the CPU of measurement ``m`` (None without a bed in common with ``full``)."""
+    largest = bodies_of(record)
+    common = {b["n_bodies"] for b in m["beds"]} & {b["n_bodies"] for b in full["beds"]}
+    if not common:
+        return None
+    n, cpu, full_cpu = max(common), m["beds"][0]["machine"]["cpu"], full["beds"][0]["machine"]["cpu"]
+    ratio = {t: remade_ms(full, largest, t) / remade_ms(full, n, t) for t in ("1", "2")}
+    ms = {t: remade_ms(m, n, t) * ratio[t] for t in ratio}
+    own, base = build_minutes(root, cpu), build_minutes(root, record["machine"]["cpu"])
+    built = record["wall_time_s"] / 60
+    bed = (f"the bed on one thread, about {built * own / base:.0f} min (its {built:.0f} min on the "
+           f"{record['machine']['cpu']} times {own / base:.2f}, the two CPUs' builds of the {BUILD_RATIO_BEDS} beds), "
+           "its settling resumable from its checkpoints" if own and base
+           else "the bed, its build not scaled (no build of the same beds on both CPUs)")
+    runs = "; ".join(f"{r.description}, {r.params['duration_t_plus']:g} t+: {run_hours(r, ms['1']):.1f} h on one "
+                     f"thread, {run_hours(r, ms['2']):.1f} h on two" for r in convergence.LARGE if r.bedset == "cell80")
+    every = SPEC["checkpoint_t_plus"].default
+    return (f"On {cpu}: a flow step of the {largest} bodies, contacts remade, about {ms['1']:.0f} ms on one thread "
+            f"and {ms['2']:.0f} ms on two (its {n}-body step times the {full_cpu}'s measured {largest}/{n} ratio, "
+            f"x{ratio['1']:.2f} and x{ratio['2']:.2f}). In pieces: {bed}; then each run, checkpointed every {every:g} "
+            f"t+ (a stop loses at most {every * STEPS_PER_T_PLUS * ms['2'] / 6e4:.0f} min on two threads): {runs}. "
+            "Scaled, not measured.")
+
+
+def remade_ms(measurement, bodies, threads):
+    """A flow-speed measurement's median ms a step, contacts remade, on its bed of ``bodies`` at ``threads``."""
+    return next(b for b in measurement["beds"] if b["n_bodies"] == bodies)["median_ms"][threads]["remade"]
+
+
+def run_hours(run, ms):
+    """Hours of a declared run at ``ms`` a step."""
+    return run.params["duration_t_plus"] * STEPS_PER_T_PLUS * ms / 3.6e6
+
+
 REBUILDS = "rebuilds"          # reference/bench/rebuilds/<bed set>/<bed>/bed.json: a committed bed built again elsewhere
 NOT_COMPARED = ("machine", "git_commit", "wall_time_s")
 
@@ -208,7 +271,7 @@ def rebuilds(root):
 
 def report(root, out):
     return {"arithmetic": arithmetic(root), "flow_speed": flow_speed(root), "runs": runs_cost(root), "builds": builds(root),
-            "rebuilds": rebuilds(root), "compact": compact(root)}
+            "rebuilds": rebuilds(root), "compact": compact(root), "largest_plan": largest_plan(root)}
 
 
 STUDY = Study("benchmarks", "what the package costs, by CPU and date", report=report, doc=paths.DOCS + "/benchmarks.md")

@@ -20,6 +20,28 @@ def test_the_targets_are_judged_at_the_largest_bed_and_a_runs_hours_follow_from_
     assert "25522 bodies 2.5 h on one thread, 1.7 h on two" in text      # 150 000 steps x 60 ms; x 40 ms
 
 
+def test_the_largest_beds_plan_scales_a_cpus_step_by_the_ratio_another_cpu_measured(tmp_path):
+    """CPU B measured only the small bed, at half CPU A's step; A measured both, the large one 4 times the small:
+    B's large step is 2 times its small one's; the bed's build scales by the CPUs' builds of the same beds."""
+    large = benchmarks.bodies_of(dict(n_spheres=30000, floor_spheres=1601))
+    for name, cpu, beds in (("flow_speed", "CPU A", [bed(8300, 10.0, 10.0, 8.0, 6.0), bed(large, 40.0, 40.0, 32.0, 24.0)]),
+                            ("flow_speed_b", "CPU B", [bed(8300, 5.0, 5.0, 4.0, 3.0)])):
+        for b in beds:
+            b["machine"] = dict(cpu=cpu)
+        results.write_json(str(tmp_path / "bench" / f"{name}.json"), dict(steps=100, rounds=1, beds=beds))
+    results.write_json(str(tmp_path / benchmarks.LARGEST_BED), dict(n_spheres=30000, floor_spheres=1601,
+                                                                   wall_time_s=6000.0, machine=dict(cpu="CPU A")))
+    for seed, cpu, seconds in ((1, "CPU A", 1200.0), (2, "CPU B", 600.0)):
+        results.write_json(str(tmp_path / benchmarks.BUILD_RATIO_BEDS / "beds" / f"s{seed}" / "bed.json"),
+                           dict(wall_time_s=seconds, threads=1, machine=dict(cpu=cpu)))
+    text = benchmarks.largest_plan(str(tmp_path))
+    assert text.startswith("On CPU B: a flow step of the 33202 bodies, contacts remade, about 20 ms on one thread and "
+                           "12 ms on two") and "x4.00 and x4.00" in text
+    assert "about 50 min (its 100 min on the CPU A times 0.50" in text
+    assert "cell80_case5_P3.6_seed1, 30 t+: 0.8 h on one thread, 0.5 h on two" in text   # 150 000 steps x 20 ms; x 12
+    assert "CPU A:" not in text
+
+
 def test_a_rebuilt_bed_is_compared_field_by_field_but_for_its_machine_commit_and_wall_time(tmp_path):
     first = dict(machine=dict(cpu="CPU A"), git_commit="a" * 40, wall_time_s=10.0, threads=1, surface_m=dict(max=0.1),
                  settle=dict(history=dict(mean=[1.0, 0.5])))
