@@ -28,6 +28,7 @@ import numpy as np
 from scipy import stats
 
 from analysis import decide, reference, shields
+from analysis.steady import DEFAULT_WINDOW
 from analysis.style import block, finish, styled, subplots
 from store import stored
 
@@ -39,21 +40,21 @@ GRID = 400                # theta_c's profile grid, from 0 to the lowest theta f
 UNDECIDED = ("locking", "accelerating", "undecided")   # the states a run is held longer for
 
 
-def _decision(run):
-    return decide.decide(run.series["t_plus"], run.series["q_star"], run.meta["params"]["ramp_t_plus"])
+def _decision(run, window=DEFAULT_WINDOW):
+    return decide.decide(run.series["t_plus"], run.series["q_star"], run.meta["params"]["ramp_t_plus"], window)
 
 
-def run_flux(run):
-    """One bed at one theta: {d_mm, theta, seed, decision, first, held_to} of its q_star series (``decision``
-    that of the run held longer, StoredRun.continued, where one is stored; ``first`` the run's own); None
-    without the column."""
+def run_flux(run, window=DEFAULT_WINDOW, continued=True):
+    """One bed at one theta: {d_mm, theta, seed, decision, first, held_to} of its q_star series over ``window``
+    (``decision`` that of the run held longer, StoredRun.continued, where one is stored and ``continued``;
+    ``first`` the run's own); None without the column."""
     if "q_star" not in run.series:
         return None
     c, p = run.meta["case"], run.meta["params"]
-    first = _decision(run)
-    longer = run.continued
+    first = _decision(run, window)
+    longer = run.continued if continued else None
     return dict(name=run.name, d_mm=1e3 * c["d"], theta=round(c["shields_of_u_star"], 6), r_star=c["d_plus"],
-                seed=p["seed"], first=first, decision=_decision(longer) if longer is not None else first,
+                seed=p["seed"], first=first, decision=_decision(longer, window) if longer is not None else first,
                 held_to=float(longer.series["t_plus"][-1]) if longer is not None else None)
 
 
@@ -147,18 +148,30 @@ def threshold(rows, b=None):
     return Threshold(best[0], band(0), best[1], best[2], band(2), len(points), len(beds))
 
 
-def rows(declared, root, longer=None):
-    """(flux rows of the declared runs that have a q_star series, the names of the rest, the held runs not yet
-    stored among them). ``longer``: {a declared run's description: its run held longer (a Run)}."""
+def loaded(declared, root, longer=None):
+    """(the declared runs stored, each with its run held longer attached where that is stored, the names of the
+    rest, the held runs not yet stored among them). ``longer``: {a declared run's description: its run held
+    longer (a Run)}."""
     names = {r.description for r in declared}
     longer = {first: h for first, h in (longer or {}).items() if first in names}
     done, missing = stored.of_declared(declared, root)
     held, missing_held = stored.of_declared(list(longer.values()), root)
     held = {h.name: h for h in held}
     done = [replace(r, continued=held.get(longer[r.name].description)) if r.name in longer else r for r in done]
-    found = [f for f in map(run_flux, done) if f is not None]
-    missing += [f"{r.name} (no q_star column)" for r in done if "q_star" not in r.series] + missing_held
-    return sorted(found, key=lambda r: (r["d_mm"], r["theta"], r["seed"])), missing
+    return done, missing + [f"{r.name} (no q_star column)" for r in done if "q_star" not in r.series] + missing_held
+
+
+def flux_rows(done, window=DEFAULT_WINDOW, continued=True):
+    """The flux rows (run_flux) of stored runs, by size, theta and seed."""
+    found = [f for f in (run_flux(r, window, continued) for r in done) if f is not None]
+    return sorted(found, key=lambda r: (r["d_mm"], r["theta"], r["seed"]))
+
+
+def rows(declared, root, longer=None):
+    """(flux rows of the declared runs that have a q_star series, the names of the rest, the held runs not yet
+    stored among them): loaded, then flux_rows."""
+    done, missing = loaded(declared, root, longer)
+    return flux_rows(done), missing
 
 
 def by_size(found):

@@ -5,8 +5,8 @@ import functools
 import numpy as np
 
 from engines import units
-from analysis import bed_methods, cessation, choices, claims, contacts, convergence, exponent, figures, flux, held, onset
-from analysis import readings, reference, robustness, sensitivity, shields, thresholds
+from analysis import bed_methods, cessation, choices, claims, contacts, convergence, exponent, figures, flux, flux_choices
+from analysis import held, onset, readings, reference, robustness, sensitivity, shields, thresholds
 from store import paths, stored
 from store.declare import Study
 import studies.cessation
@@ -386,8 +386,10 @@ def flux_threshold(root):
     found = flux_rows(root)
     if not found:
         return "No flux run committed yet."
-    return (flux.summary(found) + " Lobkovsky et al.'s offset of the bed height by half a grain changes nothing "
-            "here: the coupled flow sets its stress at the lid, the same at every height (docs/studies/flux.md).")
+    readings = flux_choices.fitted_readings(flux.loaded(studies.flux.RUNS, root, studies.flux.LONGER)[0])
+    return (flux.summary(found) + " Under the other readings of the same runs (docs/studies/flux.md): "
+            + flux_choices.robustness(readings) + " Lobkovsky et al.'s offset of the bed height by half a grain "
+            "changes nothing here: the coupled flow sets its stress at the lid, the same at every height.")
 
 
 def figures_shown(root):

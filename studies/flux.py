@@ -18,7 +18,7 @@ flux is judged against the three beds' at that theta (analysis/flux.py similarit
 longer by the same rule as the sweep's runs. The scaled u* is no power of two, so the twin rounds otherwise and is
 a bed of its own, not the same run (that is tests/test_similarity.py, at L = 4). Declared on 2026-12-23, before
 its run."""
-from analysis import flux, held
+from analysis import flux, flux_choices, held
 from engines import units
 from store.declare import Run, Study
 from studies import onset
@@ -47,7 +47,8 @@ def flux_run(c, theta, seed, d_mm=0.0):
 def held_longer(r):
     """The run ``r`` on its bed, held to the second cap, or ended at rest past the first (flow_run.py)."""
     to, first = (r.params["ramp_t_plus"] + cap for cap in (HOLD_T_PLUS, CAP_T_PLUS))
-    return Run(held.held_name(r.bedset, r.description, to), dict(r.params, duration_t_plus=to, stop_at_rest_t_plus=first))
+    return Run(held.held_name(r.bedset, r.description, to),
+               dict(r.params, duration_t_plus=to, stop_at_rest_t_plus=first))
 
 
 def twin(r, scale=SIMILARITY_L):
@@ -62,6 +63,16 @@ RUNS = tuple(flux_run(c, theta, seed, d_mm) for (c, d_mm), thetas in GRID.items(
              for seed in SEEDS)
 TWIN = twin(next(r for r in RUNS if r.description == TWIN_OF))
 LONGER = {r.description: held_longer(r) for r in RUNS + (TWIN,) if r.description in HELD_LONGER}
+
+
+def report(root, out):
+    """The flux page's blocks: the sweep, its threshold and the similarity (analysis/flux.py), and theta_c under
+    each reading (analysis/flux_choices.py)."""
+    blocks = flux.report(RUNS, LONGER, TWIN, root, out)
+    blocks["choices"] = flux_choices.table(flux_choices.fitted_readings(flux.loaded(RUNS, root, LONGER)[0]))
+    return blocks
+
+
 STUDY = Study("flux", "the Shields threshold from the bedload flux: three grain sizes, eight thetas to twice the "
               f"onset, three beds each, 300 t+ ({HOLD_T_PLUS:g} where undecided), extrapolated to zero",
-              RUNS + (TWIN,) + tuple(LONGER.values()), lambda root, out: flux.report(RUNS, LONGER, TWIN, root, out))
+              RUNS + (TWIN,) + tuple(LONGER.values()), report)
