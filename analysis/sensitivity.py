@@ -50,13 +50,19 @@ def markdown(out, missing):
         lines.append(f"| {r['variant']} | {r['p_plus']:g} | {r['value']:.3g} +- {r['stderr']:.2g} | {r['base']:.3g} +- "
                      f"{r['base_stderr']:.2g} | {r['ratio']:.3g} | {within + r['flag']} |"
                      f" {r['wall_s']:.0f} |")
-    inside = [1 / FACTOR <= r["ratio"] <= FACTOR for r in out]
-    outside = [f"{r['variant']} at P+ = {r['p_plus']:g} ({r['ratio']:.3g}{r['flag']})" for r, ok in zip(out, inside) if not ok]
-    lines += ["", f"The paper's claim, results that change little under a factor of two: {sum(inside)} of {len(out)} "
-              f"ratios lie within a factor {FACTOR:g} of the base run" + (f"; outside it: {', '.join(outside)}." if outside
-                                                                         else ".")]
+    lines += ["", factor_of_two(out)]
     lines += stored.left_out(missing)
     return "\n".join(lines) + "\n"
+
+
+def factor_of_two(out, where=""):
+    """The paper's claim judged on the rows ``out``: how many ratios lie within a factor FACTOR of the base run
+    (``where``: said after the count, where they were measured)."""
+    inside = [1 / FACTOR <= r["ratio"] <= FACTOR for r in out]
+    outside = [f"{r['variant']} at P+ = {r['p_plus']:g} ({r['ratio']:.3g}{r['flag']})" for r, ok in zip(out, inside) if not ok]
+    return (f"The paper's claim, results that change little under a factor of two: {sum(inside)} of {len(out)} "
+            f"ratios{where} lie within a factor {FACTOR:g} of the base run"
+            + (f"; outside it: {', '.join(outside)}." if outside else "."))
 
 
 @styled

@@ -17,6 +17,7 @@ import studies.flux
 import studies.onset
 import studies.quick
 import studies.readings
+import studies.sensitivity
 import studies.settling
 import studies.shields
 import studies.sweeps
@@ -267,6 +268,12 @@ def budget(root):
     if ratios:
         rows.append(f"| the contacts: modulus x10-1000, friction, restitution, twisting | contacts | "
                     f"{min(ratios):.2f} to {max(ratios):.2f} |")
+    varied, _ = sensitivity.rows(studies.sensitivity.RUNS, root)
+    numerical = [r for r in varied if r["p_plus"] == P36 and r["variant"] != "meantop"]
+    if numerical:
+        rows.append(f"| the numerical parameters, one at a time ({', '.join(r['variant'] for r in numerical)}; the "
+                    f"quick bed of seed 1) | sensitivity | {min(r['ratio'] for r in numerical):.2f} to "
+                    f"{max(r['ratio'] for r in numerical):.2f} |")
     found, _ = bed_methods.rows(studies.settling.RUNS, root)
     summary = {m: v for (m, p), v in bed_methods.summary(found).items() if p == P36}
     if summary:
@@ -282,7 +289,8 @@ def budget(root):
     if long_runs and short:
         rows.append(f"| the run's length, 200 t+ against 30 t+ (bed of seed 1) | sweeps, quick | "
                     f"{figures.steady_of(long_runs[0]).value / figures.steady_of(short[0]).value:.2f} |")
-    return "\n".join(rows)
+    claim = ["", sensitivity.factor_of_two(varied, " (P+ = 1.4, 3.6 and 7.1, docs/studies/sensitivity.md)")]
+    return "\n".join(rows + (claim if varied else []))
 
 
 def steadiness(root):

@@ -135,6 +135,8 @@ def test_sensitivity_ratios_against_the_base_run(tmp_path):
     assert ratio[("wide", 1.4)] == pytest.approx(1.5, rel=0.02)
     text = sensitivity.markdown(out, missing)
     assert "| lift0 | 3.6 |" in text and "| no |" in text.replace(" (not resolved)", "")
+    assert ("2 of 4 ratios lie within a factor 2 of the base run; outside it: lift0 at P+ = 1.4 (0.25" in text
+            and ", lift0 at P+ = 3.6 (0.25" in text)
     assert "| lift0 | 3.6 |" in sensitivity.report(runs, root, str(tmp_path / "out"))["sensitivity"]
     assert (tmp_path / "out" / "fig_sensitivity.png").exists()
 
