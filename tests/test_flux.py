@@ -149,8 +149,8 @@ def test_the_committed_twin_moves_as_the_original_beds_do():
     twin = flux.rows([studies.flux.TWIN], paths.REFERENCE, studies.flux.LONGER)[0]
     text = flux.similarity_text(twin[0] if twin else None, flux.rows(studies.flux.RUNS, paths.REFERENCE,
                                                                     studies.flux.LONGER)[0])
-    assert ("not committed yet" in text) == (not twin)
-    assert not twin or not flux.fitted(twin[0]) or "the same flux." in text, text
+    assert twin and round(twin[0]["held_to"]) == 620 and flux.fitted(twin[0]), text    # committed, held longer, steady
+    assert "the same flux." in text, text
 
 
 def test_each_bed_fitted_alone_shows_a_pure_power_law_at_the_fits_bound():
