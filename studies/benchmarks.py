@@ -206,10 +206,10 @@ def largest_plan(root):
     record = results.read_json(os.path.join(root, LARGEST_BED))
     largest = bodies_of(record)
     found = [results.read_json(p) for p in sorted(glob.glob(os.path.join(root, "bench", "flow_speed*.json")))]
-    full = next((m for m in found if any(b["n_bodies"] == largest for b in m["beds"])), None)
-    if full is None:
+    measured_it = [m for m in found if any(b["n_bodies"] == largest for b in m["beds"])]
+    if not measured_it:
         return "Not measured yet: /usr/bin/python3 -m bench.flow_speed on the 80 x 48 d bed."
-    plans = [cpu_plan(root, m, full, record) for m in found if m is not full]
+    plans = [cpu_plan(root, m, measured_it[0], record) for m in found if m not in measured_it]
     return "\n\n".join(p for p in plans if p) or "Every CPU measured has measured the 80 x 48 d bed."
 
 

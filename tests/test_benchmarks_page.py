@@ -24,7 +24,8 @@ def test_the_largest_beds_plan_scales_a_cpus_step_by_the_ratio_another_cpu_measu
     """CPU B measured only the small bed, at half CPU A's step; A measured both, the large one 4 times the small:
     B's large step is 2 times its small one's; the bed's build scales by the CPUs' builds of the same beds."""
     large = benchmarks.bodies_of(dict(n_spheres=30000, floor_spheres=1601))
-    for name, cpu, beds in (("flow_speed", "CPU A", [bed(8300, 10.0, 10.0, 8.0, 6.0), bed(large, 40.0, 40.0, 32.0, 24.0)]),
+    small_and_large = [bed(8300, 10.0, 10.0, 8.0, 6.0), bed(large, 40.0, 40.0, 32.0, 24.0)]
+    for name, cpu, beds in (("flow_speed", "CPU A", small_and_large),
                             ("flow_speed_b", "CPU B", [bed(8300, 5.0, 5.0, 4.0, 3.0)])):
         for b in beds:
             b["machine"] = dict(cpu=cpu)
@@ -40,6 +41,9 @@ def test_the_largest_beds_plan_scales_a_cpus_step_by_the_ratio_another_cpu_measu
     assert "about 50 min (its 100 min on the CPU A times 0.50" in text
     assert "cell80_case5_P3.6_seed1, 30 t+: 0.8 h on one thread, 0.5 h on two" in text   # 150 000 steps x 20 ms; x 12
     assert "CPU A:" not in text
+    b_large = dict(bed(large, 20.0, 20.0, 16.0, 12.0), machine=dict(cpu="CPU B"))      # B measures the large bed too
+    results.write_json(str(tmp_path / "bench" / "flow_speed_b.json"), dict(steps=100, rounds=1, beds=[b_large]))
+    assert benchmarks.largest_plan(str(tmp_path)) == "Every CPU measured has measured the 80 x 48 d bed."
 
 
 def test_a_rebuilt_bed_is_compared_field_by_field_but_for_its_machine_commit_and_wall_time(tmp_path):
