@@ -31,7 +31,7 @@ GRID = {(5, 0.0): (0.05, 0.06, 0.07) + HIGHER,                              # 0.
 SEEDS = onset.SEEDS
 HOLD_T_PLUS = 2 * CAP_T_PLUS              # the second cap, observed after the ramp
 HELD_LONGER = ("flux_case5_theta0.08_seed2", "flux_case5_theta0.14_seed2",    # locking, undecided at the first
-               "flux_case5_theta0.16_twin2_seed1")                              # undecided
+               "flux_case5_theta0.16_twin2_seed1", "flux_case5_theta0.14_seed3")  # undecided, locking
 SIMILARITY_L = 2.0
 TWIN_OF = "flux_case5_theta0.16_seed1"
 
