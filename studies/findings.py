@@ -395,9 +395,11 @@ def flux_threshold(root):
     if not found:
         return "No flux run committed yet."
     readings = flux_choices.fitted_readings(flux.loaded(studies.flux.RUNS, root, studies.flux.LONGER)[0])
+    twin = flux.rows([studies.flux.TWIN], root, studies.flux.LONGER)[0]
     return (flux.summary(found) + " Under the other readings of the same runs (docs/studies/flux.md): "
             + flux_choices.robustness(readings) + " Lobkovsky et al.'s offset of the bed height by half a grain "
-            "changes nothing here: the coupled flow sets its stress at the lid, the same at every height.")
+            "changes nothing here: the coupled flow sets its stress at the lid, the same at every height. "
+            + flux.similarity_text(twin[0] if twin else None, found))
 
 
 def figures_shown(root):
