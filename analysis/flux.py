@@ -174,6 +174,12 @@ def rows(declared, root, longer=None):
     return flux_rows(done), missing
 
 
+def twin_row(twin, root, longer=None):
+    """The flux row of the similarity twin (a declared Run) under ``root``, None while it is not stored."""
+    found = rows([twin], root, longer)[0]
+    return found[0] if found else None
+
+
 def by_size(found):
     out = {}
     for r in found:
@@ -330,9 +336,8 @@ def similarity_text(row, found):
             + ("the same flux." if inside else "a different flux."))
 
 
-def report(declared, longer, twin, root, out):
-    found, missing = rows(declared, root, longer)
-    twin_rows = rows([twin], root, longer)[0]
+def report(found, missing, twin, out):
+    """The flux page's blocks from the sweep's flux rows (flux_rows), the runs still missing and the twin's row."""
     blocks = block("flux", found, missing, markdown, figure, out)
-    blocks["similarity"] = similarity_text(twin_rows[0] if twin_rows else None, found)
+    blocks["similarity"] = similarity_text(twin, found)
     return blocks

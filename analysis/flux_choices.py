@@ -57,13 +57,14 @@ def holds(found, k, label):
     judge it', naming the readings that give another verdict (fragile) and those that cannot judge (a fit over
     fewer than two beds)."""
     laws = [(name, laws[k - 1]) for name, *laws in found]
-    ours = verdict(laws[0][1])
+    said = [(name, verdict(law)) for name, law in laws]
+    ours = said[0][1]
     if ours == "-":
         return f"{label}, not judged under the package's reading"
     values = [law.theta_c for _, law in laws if law is not None]
-    judged = [(name, verdict(law)) for name, law in laws if verdict(law) != "-"]
+    judged = [(name, v) for name, v in said if v != "-"]
     other = [name for name, v in judged if v != ours]
-    unjudged = [name for name, law in laws if verdict(law) == "-"]
+    unjudged = [name for name, v in said if v == "-"]
     return (f"{label}, theta_c {min(values):.3f} to {max(values):.3f} over the readings; {ours} under "
             f"{len(judged) - len(other)} of the {len(judged)} readings that judge it"
             + (f" (fragile: {', '.join(other)} give another verdict)" if other else "")

@@ -89,9 +89,15 @@ def robust_of(root):
 
 
 @functools.lru_cache(maxsize=4)
+def flux_runs(root):
+    """The flux study's stored runs under ``root``, loaded once for every block that reads them."""
+    return flux.loaded(studies.flux.RUNS, root, studies.flux.LONGER)[0]
+
+
+@functools.lru_cache(maxsize=4)
 def flux_rows(root):
     """The flux study's rows under ``root`` (the abstract, the threshold line and the Shields diagram read them)."""
-    return flux.rows(studies.flux.RUNS, root, studies.flux.LONGER)[0]
+    return flux.flux_rows(flux_runs(root))
 
 
 def table1_judge(root, cross):
@@ -394,12 +400,11 @@ def flux_threshold(root):
     found = flux_rows(root)
     if not found:
         return "No flux run committed yet."
-    readings = flux_choices.fitted_readings(flux.loaded(studies.flux.RUNS, root, studies.flux.LONGER)[0])
-    twin = flux.rows([studies.flux.TWIN], root, studies.flux.LONGER)[0]
+    readings = flux_choices.fitted_readings(flux_runs(root))
     return (flux.summary(found) + " Under the other readings of the same runs (docs/studies/flux.md): "
             + flux_choices.robustness(readings) + " Lobkovsky et al.'s offset of the bed height by half a grain "
             "changes nothing here: the coupled flow sets its stress at the lid, the same at every height. "
-            + flux.similarity_text(twin[0] if twin else None, found))
+            + flux.similarity_text(flux.twin_row(studies.flux.TWIN, root, studies.flux.LONGER), found))
 
 
 def figures_shown(root):

@@ -68,8 +68,9 @@ LONGER = {r.description: held_longer(r) for r in RUNS + (TWIN,) if r.description
 def report(root, out):
     """The flux page's blocks: the sweep, its threshold and the similarity (analysis/flux.py), and theta_c under
     each reading (analysis/flux_choices.py)."""
-    blocks = flux.report(RUNS, LONGER, TWIN, root, out)
-    blocks["choices"] = flux_choices.table(flux_choices.fitted_readings(flux.loaded(RUNS, root, LONGER)[0]))
+    done, missing = flux.loaded(RUNS, root, LONGER)
+    blocks = flux.report(flux.flux_rows(done), missing, flux.twin_row(TWIN, root, LONGER), out)
+    blocks["choices"] = flux_choices.table(flux_choices.fitted_readings(done))
     return blocks
 
 

@@ -146,10 +146,9 @@ def test_a_twin_is_judged_against_a_new_beds_prediction_interval_from_the_origin
 def test_the_committed_twin_moves_as_the_original_beds_do():
     import studies.flux
     from store import paths, stored
-    twin = flux.rows([studies.flux.TWIN], paths.REFERENCE, studies.flux.LONGER)[0]
-    text = flux.similarity_text(twin[0] if twin else None, flux.rows(studies.flux.RUNS, paths.REFERENCE,
-                                                                    studies.flux.LONGER)[0])
-    assert twin and round(twin[0]["held_to"]) == 620 and flux.fitted(twin[0]), text    # committed, held longer, steady
+    twin = flux.twin_row(studies.flux.TWIN, paths.REFERENCE, studies.flux.LONGER)
+    text = flux.similarity_text(twin, flux.rows(studies.flux.RUNS, paths.REFERENCE, studies.flux.LONGER)[0])
+    assert twin and round(twin["held_to"]) == 620 and flux.fitted(twin), text    # committed, held longer, steady
     assert "the same flux." in text, text
 
 
